@@ -1,9 +1,10 @@
 """fpgroups: finitely presented groups, with proofs.
 
-Words, presentations (parse, print, GAP/KBMAG/sympy interop), and word-problem solvers
-that say how much their answers are worth. Algorithm modules (Tietze moves, invariants,
-recognition, Dehn's algorithm, Knuth-Bendix) are imported lazily on first use of their
-names, so ``import fpgroups`` stays fast.
+Words, presentations (parse, print, GAP/KBMAG/sympy/SnapPy interop), Tietze moves with
+tracked isomorphisms, invariants, recognition of standard groups, and word-problem solvers
+that say how much their answers are worth, behind one front door (:func:`word_problem`).
+The layers, lowest first, are listed in ``docs/ARCHITECTURE.md``; every name below is
+imported eagerly, so a broken module fails ``import fpgroups`` instead of vanishing.
 
 Examples
 --------
@@ -14,64 +15,56 @@ Examples
 '1'
 """
 
-from importlib import import_module as _import_module
+from importlib.metadata import PackageNotFoundError as _PackageNotFoundError
+from importlib.metadata import version as _version
 
-from . import examples
+# Grouped by layer, lowest first (docs/ARCHITECTURE.md); tests/test_layers.py keeps the order.
+# 0: errors
 from .errors import (BudgetExceededError, FPGroupsError, HomomorphismError,
-                     InvalidPresentationError, InvalidWordError, NotProvenError, ParseError,
-                     SolverError, TietzeError, UnknownGeneratorError, VerificationError)
-from .presentation import Presentation
-from .solver import FreeSolver, Solver, word_problem
+                     InvalidPresentationError, InvalidWordError, MissingExtraError,
+                     NotProvenError, ParseError, SolverError, TietzeError,
+                     UnknownGeneratorError, VerificationError)
+# 1: values
 from .words import Word, free_reduce
+from .presentation import Presentation
+from .proofs import Consequence, Factor
+# 2: maps, interop, the catalogue
+from .homomorphism import Homomorphism, Isomorphism
+from .interop import from_snappy, to_snappy
+from . import examples
+# 3: Tietze moves, the solver contract
+from .tietze import simplify
+from .solvers import FreeSolver, IncompleteSolverWarning, IsomorphicSolver, Solver
+# 4: invariants, rewriting, Dehn
+from .invariants import abelian_invariants, alexander_polynomial, count_homomorphisms
+from .rewriting import (KnuthBendix, RewritingSolver, RewritingSystem, knuth_bendix,
+                        search_orderings)
+from .dehn import DehnSolver, check_dehn, small_cancellation
+# 5: recognition
+from .recognition import Recognition, recognize
+# 6: the front door
+from .front_door import word_problem
 
-# These two functions share their module's name: importing the submodule anywhere would
-# bind the package attribute to the module, so they are imported here, once, eagerly.
-from .recognize import Recognition, recognize  # noqa: E402
-from .small_cancellation import small_cancellation  # noqa: E402
-
-__version__ = "0.1.0"
-
-# Public names defined in algorithm modules, loaded on first access (PEP 562).
-_LAZY = {
-    # homomorphism, tietze, invariants, recognize
-    "Homomorphism": "fpgroups.homomorphism",
-    "Isomorphism": "fpgroups.homomorphism",
-    "simplify": "fpgroups.tietze",
-    "abelian_invariants": "fpgroups.invariants",
-    "alexander_polynomial": "fpgroups.invariants",
-    "count_homomorphisms": "fpgroups.invariants",
-    # dehn, small cancellation
-    "DehnSolver": "fpgroups.dehn",
-    "check_dehn": "fpgroups.dehn",
-    # rewriting
-    "knuth_bendix": "fpgroups.rewriting",
-    "RewritingSystem": "fpgroups.rewriting",
-    "search_orderings": "fpgroups.ordering_search",
-    # interop with SnapPy's printed fundamental groups
-    "from_snappy": "fpgroups.snappy_io",
-    "to_snappy": "fpgroups.snappy_io",
-}
+try:
+    __version__ = _version("fpgroups")
+except _PackageNotFoundError:  # pragma: no cover - running from a source tree
+    __version__ = "0+unknown"
 
 __all__ = [
-    "Word", "free_reduce", "Presentation", "Solver", "FreeSolver", "word_problem", "examples",
+    # errors
     "FPGroupsError", "ParseError", "UnknownGeneratorError", "InvalidWordError",
     "InvalidPresentationError", "VerificationError", "TietzeError", "HomomorphismError",
-    "SolverError", "NotProvenError", "BudgetExceededError", "recognize", "Recognition",
-    "small_cancellation", *_LAZY,
+    "SolverError", "NotProvenError", "BudgetExceededError", "MissingExtraError",
+    # values
+    "Word", "free_reduce", "Presentation", "Factor", "Consequence",
+    # maps, interop, catalogue
+    "Homomorphism", "Isomorphism", "from_snappy", "to_snappy", "examples",
+    # Tietze, solvers
+    "simplify", "Solver", "FreeSolver", "IsomorphicSolver", "IncompleteSolverWarning",
+    # invariants, rewriting, Dehn
+    "abelian_invariants", "alexander_polynomial", "count_homomorphisms",
+    "KnuthBendix", "RewritingSystem", "RewritingSolver", "knuth_bendix", "search_orderings",
+    "DehnSolver", "check_dehn", "small_cancellation",
+    # recognition, front door
+    "recognize", "Recognition", "word_problem",
 ]
-
-
-def __getattr__(name):
-    module = _LAZY.get(name)
-    if module is None:
-        raise AttributeError(f"module 'fpgroups' has no attribute {name!r}")
-    try:
-        value = getattr(_import_module(module), name)
-    except (ImportError, AttributeError) as e:
-        raise AttributeError(f"fpgroups.{name} is not available yet ({e})") from None
-    globals()[name] = value
-    return value
-
-
-def __dir__():
-    return sorted(set(globals()) | set(_LAZY))

@@ -28,12 +28,13 @@ Examples
 from __future__ import annotations
 
 import os
-from contextlib import contextmanager
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
+from contextlib import contextmanager
 from typing import Any, Callable, Iterable, Iterator, Optional, Sequence, TypeVar
 
+from ._progress import progress_bar
+from .dehn.check import check_dehn
 from .errors import FPGroupsError, MissingExtraError
-from .progress import progress_bar
 
 __all__ = ["run_batch", "check_dehn_many", "as_executor", "open_executor"]
 
@@ -112,7 +113,6 @@ def check_dehn_many(presentations: Sequence, *, max_length: int = 12,
     """
     from functools import partial
 
-    from .dehn_check import check_dehn
     task = partial(check_dehn, max_length=max_length, max_seconds=max_seconds)
     return run_batch(task, presentations, executor=executor, processes=processes,
                      progress=progress, desc="check_dehn")

@@ -24,18 +24,16 @@ Examples
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 from .errors import HomomorphismError, SolverError, VerificationError
 from .presentation import Presentation, WordInput
-from .proof_calculus import (compose_proofs, conjugacy_proof, lift_generator_proofs,
-                             map_consequence)
-from .proofs import Consequence
+from .proofs import Consequence, compose_proofs
 from .words import Word
 
-__all__ = ["Homomorphism", "Isomorphism", "Check", "VerificationRecord",
-           "map_consequence", "lift_generator_proofs", "conjugacy_proof"]  # last 3 re-exported
+__all__ = ["Homomorphism", "Isomorphism", "Check", "VerificationRecord", "set_default_decider"]
 
 
 @dataclass(frozen=True)
@@ -137,6 +135,9 @@ class Homomorphism:
     def __setattr__(self, name, value):
         raise AttributeError(f"Homomorphism is immutable: cannot set {name!r}")
 
+    def __reduce__(self):
+        return (Homomorphism, (self.source, self.target, self.images))
+
     def __call__(self, w: WordInput) -> Word:
         """The image of a source word."""
         return self._apply(self.source.word(w))
@@ -170,14 +171,19 @@ class Homomorphism:
         return Homomorphism(self.source, other.target,
                             [other._apply(w) for w in self.images])
 
-    def check_well_defined(self, proofs: Sequence[Consequence | None] | None = None
-                           ) -> VerificationRecord:
+    def check_well_defined(self, proofs: Sequence[Consequence | None] | None = None, *,
+                           solver: Decider = None) -> VerificationRecord:
         """Check that every source relator maps to the identity of the target.
 
         Parameters
         ----------
         proofs : sequence of Consequence or None, optional
             One explicit proof (over the target) per source relator, or None.
+        solver : Solver or callable, optional
+            Decides the images that free reduction leaves: a solver for the target, or a
+            function ``P -> Solver`` (None: the front door :func:`fpgroups.word_problem`,
+            registered as the default by :mod:`fpgroups.front_door`). Only a solver with
+            ``complete=True`` is used.
 
         Returns
         -------
@@ -192,7 +198,7 @@ class Homomorphism:
             image is nontrivial (the map is not a homomorphism).
         """
         _check_proofs(proofs, len(self.source.relators), "source relator")
-        cache: dict = {}
+        cache: dict = {"decider": solver}
         checks = []
         for k, r in enumerate(self.source.relators):
             name = f"relator {k + 1} ({self.source.format(r)}) maps to 1"
@@ -232,12 +238,31 @@ def _check_proofs(proofs, n: int, what: str) -> None:
                                     f"{type(c).__name__}, not a Consequence or None")
 
 
+#: What decides a word the free reduction leaves: a solver, a function ``P -> Solver``, or
+#: None for the default that :func:`set_default_decider` registered.
+Decider = Any
+
+_DEFAULT_DECIDER: list = [None]
+
+
+def set_default_decider(decider: Callable[[Presentation], Any] | None) -> None:
+    """Register the function ``P -> Solver`` that verification uses when none is given.
+
+    :mod:`fpgroups.front_door` registers :func:`fpgroups.word_problem` when it is imported
+    (``import fpgroups`` does), so this layer never imports the layers above it.
+    """
+    if decider is not None and not callable(decider):
+        raise HomomorphismError(f"a default decider must be callable, got "
+                                f"{type(decider).__name__}")
+    _DEFAULT_DECIDER[0] = decider
+
+
 def _decide(P: Presentation, w: Word, name: str, cache: dict) -> Check:
     """Is ``w`` trivial in P? Free reduction, else a complete solver, else 'unproven'."""
     if not w:
         return Check(name, "proven", "free reduction")
     if "solver" not in cache:
-        cache["solver"] = _complete_solver(P)
+        cache["solver"] = _complete_solver(P, cache.get("decider"))
     solver = cache["solver"]
     if solver is False:
         return Check(name, "unproven", "none")
@@ -250,13 +275,23 @@ def _decide(P: Presentation, w: Word, name: str, cache: dict) -> Check:
     return Check(name, "unproven", solver.method)
 
 
-def _complete_solver(P: Presentation):
+def _complete_solver(P: Presentation, decider: Decider = None):
     """A solver for ``P`` that is complete, or False."""
-    from .solver import word_problem
-    try:
-        s = word_problem(P)
-    except SolverError:
+    if decider is None:
+        decider = _DEFAULT_DECIDER[0]
+        if decider is None:
+            return False
+    if callable(decider) and not hasattr(decider, "is_identity"):
+        try:
+            s = decider(P)
+        except SolverError:
+            return False
+    else:
+        s = decider
+    if s is None or not hasattr(s, "is_identity"):
         return False
+    if getattr(s, "presentation", P) != P:
+        raise HomomorphismError(f"the solver given is for {s.presentation}, not for {P}")
     return s if s.complete is True else False
 
 
@@ -290,6 +325,8 @@ class Isomorphism:
     True
     """
 
+    __slots__ = ("forward", "backward", "description", "_proofs", "_steps", "_pending")
+
     def __init__(self, forward: Homomorphism, backward: Homomorphism,
                  proofs: tuple | None = None, description: str = "",
                  steps: tuple["Isomorphism", ...] = ()):
@@ -312,12 +349,23 @@ class Isomorphism:
         if forward.source != backward.target or forward.target != backward.source:
             raise HomomorphismError("the backward map must go from the forward map's target "
                                     "to its source")
-        self.forward = forward
-        self.backward = backward
-        self.description = description
-        self._proofs = proofs
-        self._steps = tuple(steps)
-        self._pending: tuple | None = None
+        setattr_ = object.__setattr__
+        setattr_(self, "forward", forward)
+        setattr_(self, "backward", backward)
+        setattr_(self, "description", description)
+        setattr_(self, "_proofs", proofs)       # composed lazily for a chain (see proofs)
+        setattr_(self, "_steps", tuple(steps))
+        setattr_(self, "_pending", None)
+
+    def __setattr__(self, name, value):
+        raise AttributeError(f"Isomorphism is immutable: cannot set {name!r}")
+
+    def __delattr__(self, name):
+        raise AttributeError(f"Isomorphism is immutable: cannot delete {name!r}")
+
+    def __reduce__(self):
+        return (_rebuild_isomorphism, (self.forward, self.backward, self.proofs,
+                                       self.description, self._steps))
 
     @property
     def source(self) -> Presentation:
@@ -355,7 +403,7 @@ class Isomorphism:
         fwd = self.forward.then(other.forward)
         bwd = other.backward.then(self.backward)
         iso = Isomorphism(fwd, bwd, None, "", self.steps + other.steps)
-        iso._pending = (self, other)
+        object.__setattr__(iso, "_pending", (self, other))
         return iso
 
     @property
@@ -370,11 +418,11 @@ class Isomorphism:
         for node in reversed(spine):
             first, second = node._pending
             if first._proofs is not None and second.proofs is not None:
-                node._proofs = compose_proofs(first, second)
-            node._pending = None
+                object.__setattr__(node, "_proofs", compose_proofs(first, second))
+            object.__setattr__(node, "_pending", None)
         return self._proofs
 
-    def verify(self, strict: bool = True) -> VerificationRecord:
+    def verify(self, strict: bool = True, *, solver: Decider = None) -> VerificationRecord:
         """Check both maps are well defined and both composites fix every generator.
 
         Parameters
@@ -382,6 +430,10 @@ class Isomorphism:
         strict : bool
             When True (default) a check that cannot be proven raises; when False it is
             recorded as 'unproven'.
+        solver : callable, optional
+            A function ``P -> Solver`` for the checks free reduction and the explicit
+            proofs leave (None: the registered default, :func:`fpgroups.word_problem`).
+            A solver instance is accepted too when source and target are one presentation.
 
         Returns
         -------
@@ -393,12 +445,13 @@ class Isomorphism:
             Naming the first check that failed (or, when strict, could not be proven).
         """
         p = self.proofs
-        checks = list(self.forward.check_well_defined(p[0] if p else None).checks)
-        checks += self.backward.check_well_defined(p[1] if p else None).checks
+        checks = list(self.forward.check_well_defined(p[0] if p else None,
+                                                      solver=solver).checks)
+        checks += self.backward.check_well_defined(p[1] if p else None, solver=solver).checks
         for side, hom, back, gp in (("source", self.forward, self.backward, p and p[2]),
                                     ("target", self.backward, self.forward, p and p[3])):
             pres = hom.source
-            cache: dict = {}
+            cache: dict = {"decider": solver}
             for k, g in enumerate(pres.generators):
                 x = Word._from_reduced((k + 1,))
                 name = f"{side} generator {g} is fixed by the round trip"
@@ -429,3 +482,7 @@ class Isomorphism:
     def __repr__(self) -> str:
         return (f"<Isomorphism {self.source} -> {self.target}, "
                 f"{len(self.steps)} step(s)>")
+
+
+def _rebuild_isomorphism(forward, backward, proofs, description, steps):
+    return Isomorphism(forward, backward, proofs, description, steps)

@@ -22,9 +22,8 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 from typing import Union
 
-from .errors import InvalidPresentationError, InvalidWordError
-from .parsing import (is_valid_name, parse_presentation_text, parse_relator_text,
-                      parse_word_text)
+from ._parsing import is_valid_name, parse_presentation_text, parse_relator_text, parse_word_text
+from .errors import InvalidPresentationError, InvalidWordError, UnknownGeneratorError
 from .words import Word
 
 __all__ = ["Presentation", "WordInput"]
@@ -162,7 +161,6 @@ class Presentation:
         try:
             return self._generators.index(generator) + 1
         except ValueError:
-            from .errors import UnknownGeneratorError
             raise UnknownGeneratorError(generator, self._generators) from None
 
     def generator(self, g: str | int) -> Word:
@@ -303,29 +301,29 @@ class Presentation:
     # -- interop (implemented in fpgroups.interop) ---------------------------------------
     def to_gap(self) -> str:
         """GAP code ``F := FreeGroup(...);; G := F / [...];;`` (see :mod:`fpgroups.interop`)."""
-        from .interop import to_gap
+        from .interop.gap import to_gap
         return to_gap(self)
 
     @classmethod
     def from_gap(cls, text: str) -> "Presentation":
         """Read GAP code as written by :meth:`to_gap` (``FreeGroup`` then ``F / [...]``)."""
-        from .interop import from_gap
+        from .interop.gap import from_gap
         return from_gap(text)
 
     def to_kbmag(self, ordering: str = "shortlex") -> str:
         """KBMAG rewriting-system input (``_RWS := rec(...)``) for this group."""
-        from .interop import to_kbmag
+        from .interop.kbmag import to_kbmag
         return to_kbmag(self, ordering=ordering)
 
     def to_sympy(self):
         """A sympy ``FpGroup`` (or ``FreeGroup`` when there are no relators)."""
-        from .interop import to_sympy
+        from .interop.sympy import to_sympy
         return to_sympy(self)
 
     @classmethod
     def from_sympy(cls, group) -> "Presentation":
         """From a sympy ``FpGroup`` or ``FreeGroup``."""
-        from .interop import from_sympy
+        from .interop.sympy import from_sympy
         return from_sympy(group)
 
     def to_dict(self) -> dict:

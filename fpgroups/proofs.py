@@ -19,6 +19,7 @@ True
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -28,7 +29,8 @@ from .words import Word
 if TYPE_CHECKING:
     from .presentation import Presentation
 
-__all__ = ["Factor", "Consequence"]
+__all__ = ["Factor", "Consequence", "map_consequence", "lift_generator_proofs", "conjugacy_proof",
+           "compose_proofs"]
 
 
 @dataclass(frozen=True)
@@ -108,3 +110,111 @@ class Consequence:
 
     def __len__(self) -> int:
         return len(self.factors)
+
+
+# -- proof calculus: moving proofs along homomorphisms ---------------------------------
+def map_consequence(proof: Consequence, hom,
+                    relator_proofs: Sequence[Consequence]) -> Consequence:
+    """Push a proof over ``hom.source`` to one over ``hom.target``.
+
+    If ``proof`` proves ``w`` trivial in the source and ``relator_proofs[i]`` proves
+    ``hom(r_i)`` trivial in the target, the result proves ``hom(w)`` trivial.
+    """
+    factors: list[Factor] = []
+    for f in proof.factors:
+        d = relator_proofs[f.relator]
+        d = d if f.exponent == 1 else d.inverse()
+        factors.extend(d.conjugate(hom._apply(f.conjugator)).factors)
+    return Consequence(tuple(factors))
+
+
+def lift_generator_proofs(w: Word, image, generator_proofs: Sequence[Consequence]
+                          ) -> Consequence:
+    """A proof that ``w^-1 F(w)`` is trivial, from proofs that each ``x^-1 F(x)`` is.
+
+    ``image`` is the map F on words; ``generator_proofs[i]`` proves ``x^-1 F(x)`` for
+    generator ``x = i + 1``. With ``F(h_i) = h_i t_i`` and ``p_i = h_1 ... h_i`` one has
+    ``w^-1 F(w) = prod_i (p_i^-1 w)^-1 t_i (p_i^-1 w)``.
+    """
+    factors: list[Factor] = []
+    prefix = Word()
+    for h in w:
+        letter = Word._from_reduced((h,))
+        prefix = prefix * letter
+        t = generator_proofs[h - 1] if h > 0 else \
+            generator_proofs[-h - 1].inverse().conjugate(letter)
+        factors.extend(t.conjugate(prefix.inverse() * w).factors)
+    return Consequence(tuple(factors))
+
+
+def conjugacy_proof(P: Presentation, w: Word, indices: Sequence[int] | None = None
+                    ) -> Consequence | None:
+    """A one-factor proof when ``w`` is a conjugate of a relator or its inverse, else None.
+
+    Covers cyclic permutations and inverses of relators (the usual Tietze side condition).
+
+    Examples
+    --------
+    >>> import fpgroups as fg
+    >>> P = fg.Presentation.parse("<a, b | a b a^-1 b^-1>")
+    >>> conjugacy_proof(P, P.word("b a^-1 b^-1 a")).proves(P, P.word("b a^-1 b^-1 a"))
+    True
+    """
+    if not w:
+        return Consequence(())
+    a, c = w.cyclic_decomposition()
+    rng = range(len(P.relators)) if indices is None else indices
+    for i in rng:
+        r = P.relators[i]
+        for e in (1, -1):
+            re = r if e == 1 else r.inverse()
+            b, d = re.cyclic_decomposition()
+            if len(d) != len(c):
+                continue
+            k = _rotation(d.letters, c.letters)
+            if k is None:
+                continue
+            u = d[:k]  # d = u v, c = v u = u^-1 d u
+            proof = Consequence((Factor(i, e, b * u * a.inverse()),))
+            if proof.proves(P, w):
+                return proof
+    return None
+
+
+def _rotation(d: tuple, c: tuple) -> int | None:
+    """k with ``c == d[k:] + d[:k]``, or None."""
+    n = len(d)
+    if n != len(c):
+        return None
+    if n == 0:
+        return 0
+    first = c[0]
+    for k in range(n):
+        if d[k] == first and d[k:] + d[:k] == c:
+            return k
+    return None
+
+
+def compose_proofs(first, second) -> tuple:
+    """Proofs for ``first`` then ``second`` (two isomorphisms with explicit proofs)."""
+    f1, b1, s1, t1 = first.proofs
+    f2, b2, s2, t2 = second.proofs
+    phi1, psi1 = first.forward, first.backward
+    phi2, psi2 = second.forward, second.backward
+    fwd = tuple(map_consequence(c, phi2, f2) for c in f1)
+    bwd = tuple(map_consequence(c, psi1, b1) for c in b2)
+    def mid_round(v):
+        return psi2._apply(phi2._apply(v))
+
+    src = []
+    for k in range(first.source.n_generators):
+        lifted = lift_generator_proofs(phi1.images[k], mid_round, s2)
+        src.append(s1[k] * map_consequence(lifted, psi1, b1))
+    def inner_round(v):
+        return phi1._apply(psi1._apply(v))
+
+    tgt = []
+    for k in range(second.target.n_generators):
+        lifted = lift_generator_proofs(psi2.images[k], inner_round, t1)
+        tgt.append(t2[k] * map_consequence(lifted, phi2, f2))
+    return fwd, bwd, tuple(src), tuple(tgt)

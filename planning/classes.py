@@ -32,7 +32,7 @@ from typing import Optional
 import numpy as np
 
 from fpgroups import Word
-from fpgroups.solver import Solver
+from fpgroups.solvers.base import Solver
 
 __all__ = ["ClassTable", "abelian_key_matrix"]
 

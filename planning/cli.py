@@ -93,7 +93,7 @@ def _demo(args) -> int:
     if args.progress:
         opts["progress"] = True
     else:
-        from fpgroups.progress import progress_bar
+        from fpgroups._progress import progress_bar
         bar = progress_bar(None, f"{sc.name} search", unit=" buckets")
         if hasattr(bar, "set_postfix_str"):  # a real bar: fed by the kernel's reports
             opts["progress"] = lambda info: (bar.update(1), bar.set_postfix(

@@ -10,7 +10,7 @@ import pytest
 
 import fpgroups as fg
 from fpgroups.batch import as_executor, check_dehn_many, run_batch
-from fpgroups.progress import progress_bar
+from fpgroups._progress import progress_bar
 from fpgroups.errors import FPGroupsError, PlanningError
 from planning.batch import Query, plan_many, random_queries
 

@@ -12,7 +12,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import fpgroups as fg
-from fpgroups.dehn import TREFOIL_DEHN, DehnSolver, dehn_method, symmetrized_with_provenance
+from fpgroups.dehn.algorithm import TREFOIL_DEHN, DehnSolver, dehn_method, symmetrized_with_provenance
 from fpgroups.words import Word
 
 DATA = Path(__file__).resolve().parents[2] / "shared" / "data"

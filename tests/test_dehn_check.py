@@ -1,4 +1,4 @@
-"""Tests for fpgroups.dehn_check (check_dehn) and the ``dehn-check`` command."""
+"""Tests for fpgroups.dehn.check (check_dehn) and the ``dehn-check`` command."""
 
 from __future__ import annotations
 
@@ -11,8 +11,8 @@ from hypothesis import strategies as st
 
 import fpgroups as fg
 from fpgroups.cli import main
-from fpgroups.dehn import TREFOIL_DEHN, DehnSolver
-from fpgroups.dehn_check import check_dehn
+from fpgroups.dehn.algorithm import TREFOIL_DEHN, DehnSolver
+from fpgroups.dehn.check import check_dehn
 from fpgroups.words import Word
 
 NOT_HYPERBOLIC = "not hyperbolic, so no presentation of it is Dehn-complete"
@@ -208,7 +208,7 @@ DINF_Z = "<a, b, c | a^2, b^2, a c a c^-1, b c b c^-1>"   # D_inf x Z, not hyper
 
 def test_enumeration_finds_a_counterexample_the_diagram_search_misses():
     import numpy as np
-    from fpgroups.dehn_check import _Search
+    from fpgroups.dehn._diagram_search import _Search
     P = fg.Presentation.parse(DINF_Z)
     for rel in P.relators:                                      # the check is a homomorphism
         assert (_affine(P, rel) == np.eye(3)).all()
@@ -233,7 +233,7 @@ def test_enumeration_is_shortest_first():
     # the Heisenberg group: the diagram search's counterexample has length 8; enumeration
     # finds [x^-1, y^-1] z^-1 of length 5 (z is central), trivial by unipotent matrices
     import numpy as np
-    from fpgroups.dehn_check import _Search
+    from fpgroups.dehn._diagram_search import _Search
     P = fg.examples.get("heisenberg").presentation
     s = _Search(P, 12, time.monotonic() + 5, 10_000)
     s.enumerate_trivial()

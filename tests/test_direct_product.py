@@ -7,7 +7,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 import fpgroups as fg
-from fpgroups.direct_product import DirectProductSolver, direct_product_presentation
+from fpgroups.solvers.direct_product import DirectProductSolver, direct_product_presentation
 from fpgroups.proofs import Consequence, Factor
 from strategies import words
 

@@ -7,7 +7,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import fpgroups as fg
-from fpgroups import homomorphism as hm
+from fpgroups import proofs as pf
 from fpgroups.proofs import Consequence, Factor
 
 from strategies import words
@@ -58,20 +58,45 @@ def test_well_defined_by_complete_solver_or_refuted():
     assert rec.proven and rec.methods() == ["free reduction"]
 
 
-def test_explicit_proof_and_unproven(monkeypatch):
+def test_explicit_proof_and_unproven():
     swap = fg.Homomorphism(Z2, Z2, ["b", "a"])
     # [b, a] = b^-1 a^-1 b a is a conjugate of [a, b]^-1: the proof is one factor
-    proof = hm.conjugacy_proof(Z2, swap(Z2.relators[0]))
+    proof = pf.conjugacy_proof(Z2, swap(Z2.relators[0]))
     assert swap.check_well_defined([proof]).methods() == ["explicit proof"]
     with pytest.raises(fg.VerificationError, match="explicit proof is wrong"):
         swap.check_well_defined([Consequence((Factor(0),))])
-    monkeypatch.setattr(hm, "_complete_solver", lambda P: False)  # no complete method
-    rec = swap.check_well_defined()
+    def no_solver(P):  # an injected decider that knows no complete method
+        return None
+
+    rec = swap.check_well_defined(solver=no_solver)
     assert not rec.proven and rec.checks[0].status == "unproven"
     iso = fg.Isomorphism(swap, swap)
     with pytest.raises(fg.VerificationError, match="unproven"):
-        iso.verify()
-    assert not iso.verify(strict=False).proven
+        iso.verify(solver=no_solver)
+    assert not iso.verify(strict=False, solver=no_solver).proven
+    # the default decider (the front door, registered at import) proves them
+    assert swap.check_well_defined().methods() == ["standard-form"] or \
+        swap.check_well_defined().proven
+    assert iso.verify().proven
+
+
+def test_injected_solver_instance_and_wrong_presentation():
+    swap = fg.Homomorphism(Z2, Z2, ["b", "a"])
+    s = fg.word_problem(Z2)
+    assert swap.check_well_defined(solver=s).proven
+    with pytest.raises(fg.HomomorphismError, match="not for"):
+        swap.check_well_defined(solver=fg.word_problem(fg.examples.get("trefoil").presentation))
+
+
+def test_isomorphism_is_immutable_and_pickles():
+    import pickle
+    Q, iso = fg.simplify(fg.Presentation.parse("<a, b, c | a b c^-1, [a, b]>"))
+    for name in ("forward", "backward", "description", "_proofs"):
+        with pytest.raises(AttributeError, match="immutable"):
+            setattr(iso, name, None)
+    back = pickle.loads(pickle.dumps(iso))
+    assert back.source == iso.source and back.target == iso.target
+    assert back.verify().proven
 
 
 def test_isomorphism_checks_round_trips():
@@ -109,5 +134,5 @@ def test_lift_generator_proofs_on_words():
     def F(v):
         return iso.backward._apply(iso.forward._apply(v))
 
-    proof = hm.lift_generator_proofs(w, F, src)
+    proof = pf.lift_generator_proofs(w, F, src)
     assert proof.proves(P, w.inverse() * F(w))

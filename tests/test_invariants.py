@@ -13,8 +13,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import fpgroups as fg
-from fpgroups.invariants import (abelian_invariants, alexander_polynomial, count_homomorphisms,
-                                 permutation_group, smith_normal_form)
+from fpgroups.invariants.abelian import abelian_invariants, smith_normal_form
+from fpgroups.invariants.alexander import alexander_polynomial
+from fpgroups.invariants.quotients import count_homomorphisms, permutation_group
 
 from test_tietze import random_chain
 

@@ -13,7 +13,7 @@ from hypothesis import strategies as st
 
 import fpgroups as fg
 from fpgroups import Word
-from fpgroups.solver import Solver
+from fpgroups.solvers.base import Solver
 from planning import (ClassesMayRepeatWarning, PlanningError, UnreachableError, grid_graph,
                       homotopy_classes, iter_homotopy_classes, shortest_loops,
                       shortest_path_in_class)

@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 
 import fpgroups as fg
 from fpgroups import examples
-from fpgroups.invariants import abelian_invariants
+from fpgroups.invariants.abelian import abelian_invariants
 
 from test_tietze import random_chain
 from strategies import words

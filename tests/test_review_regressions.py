@@ -5,8 +5,8 @@ from __future__ import annotations
 import pytest
 
 import fpgroups as fg
-from fpgroups.rewriting import RewritingSystem
-from fpgroups.solver import RewritingSolver
+from fpgroups.rewriting.system import RewritingSystem
+from fpgroups.rewriting.system import RewritingSolver
 
 
 # -- hand-made rewriting systems ---------------------------------------------------------

@@ -12,13 +12,12 @@ from hypothesis import strategies as st
 
 import fpgroups as fg
 from fpgroups import examples
-from fpgroups.completion import KnuthBendix
+from fpgroups.rewriting.completion import KnuthBendix
 from fpgroups.errors import FPGroupsError, NotProvenError, UnknownGeneratorError
-from fpgroups.ordering_search import (candidate_orderings, search_orderings,
-                                      search_with_new_generator)
-from fpgroups.orderings import CustomOrdering, ShortLex, Wreath, as_ordering
+from fpgroups.rewriting.ordering_search import candidate_orderings, search_orderings, search_with_new_generator
+from fpgroups.rewriting.orderings import CustomOrdering, ShortLex, Wreath, as_ordering
 from fpgroups.proofs import Consequence, Factor
-from fpgroups.rewriting import RewritingSystem, knuth_bendix
+from fpgroups.rewriting.system import RewritingSystem, knuth_bendix
 
 DATA = Path(__file__).resolve().parents[2] / "shared" / "data"
 FINITE = [n for n in examples.names() if isinstance(examples.get(n).facts["order"], int)]
@@ -316,7 +315,7 @@ def test_runs_cut_inside_long_steps_resume_to_the_same_system():
 
 
 def test_interrupted_rewriting_keeps_an_equal_partial_word():
-    from fpgroups.completion import _OutOfTime, reduce_with_trie
+    from fpgroups.rewriting.completion import _OutOfTime, reduce_with_trie
     root: dict = {}
     node = root
     for c in "b" + "a" * 5:          # reversed left side: rule a^5 b -> b

@@ -1,4 +1,4 @@
-"""Tests for fpgroups.small_cancellation: pieces, C'(λ), C(p), T(q) and the theorems."""
+"""Tests for fpgroups.dehn.cancellation: pieces, C'(λ), C(p), T(q) and the theorems."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import fpgroups as fg
-from fpgroups.small_cancellation import T_SEARCH_LIMIT, small_cancellation
+from fpgroups.dehn.cancellation import T_SEARCH_LIMIT, small_cancellation
 from fpgroups.words import Word
 
 

@@ -12,9 +12,10 @@ import fpgroups as fg
 from fpgroups import examples
 from fpgroups.errors import SolverError
 from fpgroups.proofs import Consequence, Factor
-from fpgroups.rewriting import knuth_bendix
-from fpgroups.solver import (FreeSolver, IncompleteSolverWarning, IsomorphicSolver,
-                             RewritingSolver, word_problem)
+from fpgroups.rewriting.system import knuth_bendix
+from fpgroups.solvers.base import FreeSolver, IncompleteSolverWarning, IsomorphicSolver
+from fpgroups.rewriting.system import RewritingSolver
+from fpgroups.front_door import word_problem
 
 #: Groups where the front door must find a confluent rewriting system.
 KB_GROUPS = [n for n in examples.names()
@@ -100,7 +101,7 @@ def test_robots3_is_canonical_and_known_relations_hold(solvers):
 def robots_recognition():
     recognition = fg.recognize(examples.get("robots3").presentation)
     if recognition is None or recognition.name != "Z x F2":
-        pytest.skip("fpgroups.recognize does not identify robots3 as Z x F2")
+        pytest.skip("fpgroups.recognition does not identify robots3 as Z x F2")
     return recognition
 
 
@@ -131,10 +132,9 @@ def test_incomplete_fallback_warns_and_never_says_false():
 
 
 def test_hyperbolic_surface_without_rewriting_gets_complete_dehn(monkeypatch):
-    import fpgroups.solver as solver_module
-    monkeypatch.setattr(solver_module, "_METHODS",
-                        [m for m in solver_module._METHODS
-                         if m is not solver_module._knuth_bendix_method])
+    from fpgroups import front_door
+    monkeypatch.setattr(front_door, "METHODS",
+                        [(name, m) for name, m in front_door.METHODS if name != "knuth-bendix"])
     s = word_problem(examples.get("surface2").presentation, cache=False)
     assert s.method == "dehn" and s.complete is True and s.canonical is False
 
@@ -143,6 +143,20 @@ def test_cache_returns_the_same_solver():
     P = examples.get("Z2").presentation
     assert word_problem(P) is word_problem(P)
     assert word_problem(P, cache=False) is not word_problem(P)
+
+
+def test_a_cached_solver_cannot_be_changed_by_one_caller_for_the_next():
+    P = examples.get("trefoil").presentation
+    s = word_problem(P)
+    for name, value in (("complete", None), ("canonical", False), ("method", "x"),
+                        ("presentation", examples.get("Z2").presentation)):
+        with pytest.raises(AttributeError, match="frozen"):
+            setattr(s, name, value)
+    inner = getattr(s, "inner", None)
+    if inner is not None:
+        with pytest.raises(AttributeError, match="frozen"):
+            inner.complete = None
+    assert word_problem(P) is s and s.complete is True
 
 
 def test_without_simplification():

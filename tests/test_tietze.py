@@ -9,8 +9,8 @@ from hypothesis import strategies as st
 
 import fpgroups as fg
 from fpgroups import tietze
-from fpgroups.homomorphism import lift_generator_proofs
-from fpgroups.invariants import abelian_invariants
+from fpgroups.proofs import lift_generator_proofs
+from fpgroups.invariants.abelian import abelian_invariants
 from fpgroups.proofs import Consequence, Factor
 
 from strategies import words

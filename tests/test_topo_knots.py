@@ -257,14 +257,14 @@ def test_dehn_is_never_complete_on_a_knot_group():
     r = fg.check_dehn(P, hypothesis="Weinbaum: prime alternating diagram")
     assert r.complete is False and "refutes" in r.reason
     assert r.proof.proves(P, r.counterexample)              # trivial, by explicit proof
-    from fpgroups.dehn import DehnSolver
+    from fpgroups.dehn.algorithm import DehnSolver
     assert DehnSolver(P).normal_form(r.counterexample) == r.dehn_output != Word()
     assert K.solver().is_identity(r.counterexample) is True  # the real solver sees it
 
 
 def test_without_a_confluent_system_the_solver_is_incomplete_and_warns():
     K = LinkComplement.from_polygons(kc.figure_eight(seed=7))  # a fresh presentation
-    with pytest.warns(fg.solver.IncompleteSolverWarning):
+    with pytest.warns(fg.IncompleteSolverWarning):
         s = K.solver(budget=0.2)
     assert s.method == "dehn" and s.complete is None
     assert all(s.is_identity(rel) is True for rel in K.presentation.relators)

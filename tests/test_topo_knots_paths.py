@@ -12,7 +12,7 @@ from hypothesis import given, settings, strategies as st
 
 import fpgroups as fg
 from fpgroups import Word
-from fpgroups.simplification import simplify
+from fpgroups.tietze.simplification import simplify
 from topo import knot_catalogue as kc
 from topo.knots import LinkComplement
 

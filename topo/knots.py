@@ -280,7 +280,7 @@ class LinkComplement(SegmentWords):
         This is :func:`fpgroups.word_problem`: Knuth-Bendix through the tracked Tietze
         isomorphism (``complete=True, canonical=True`` when a confluent system is found),
         otherwise Dehn's algorithm with ``complete=None`` and an
-        :class:`~fpgroups.solver.IncompleteSolverWarning`.
+        :class:`~fpgroups.IncompleteSolverWarning`.
 
         Dehn's algorithm is never certified complete here: a group has a presentation on
         which it is complete iff the group is word-hyperbolic, and the group of a

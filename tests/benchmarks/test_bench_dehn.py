@@ -19,7 +19,7 @@ import time
 import pytest
 
 import fpgroups as fg
-from fpgroups.dehn import TREFOIL_DEHN, DehnSolver
+from fpgroups.dehn.algorithm import TREFOIL_DEHN, DehnSolver
 from fpgroups.words import Word, free_reduce
 
 SIZES = [10**3, 10**4, 10**5]

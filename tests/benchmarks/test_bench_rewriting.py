@@ -23,9 +23,9 @@ from pathlib import Path
 import pytest
 
 import fpgroups as fg
-from fpgroups.ordering_search import search_orderings
-from fpgroups.orderings import ShortLex
-from fpgroups.rewriting import knuth_bendix
+from fpgroups.rewriting.ordering_search import search_orderings
+from fpgroups.rewriting.orderings import ShortLex
+from fpgroups.rewriting.system import knuth_bendix
 
 DATA = Path(__file__).resolve().parents[3] / "shared" / "data"
 

@@ -1,0 +1,118 @@
+"""Command line: ``python -m fpgroups <command> ...`` (console script ``fpgroups``).
+
+Each subcommand lives in its own module in :mod:`fpgroups.cli.commands` and defines
+``NAME``, ``HELP``, ``EPILOG`` (an example), ``add_arguments(parser)`` and
+``run(args) -> int``; modules there are discovered automatically. Bad input ends with
+one line on stderr and exit code 2. Wherever a command takes a presentation it accepts
+the same forms (:func:`load_presentation`): ``'<a, b | a^2, b^3>'``, a catalogue name
+(``robots3``), GAP code, SnapPy's printed group, or ``@file`` holding any of these.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import json
+import pkgutil
+import sys
+
+from .. import examples
+from ..errors import FPGroupsError
+from ..interop.snappy import from_snappy
+from ..presentation import Presentation
+from . import commands
+
+__all__ = ["main", "build_parser", "emit", "load_presentation", "PRESENTATION_HELP"]
+
+#: the help text of every presentation argument
+PRESENTATION_HELP = ("'<gens | relators>', a catalogue name (fpgroups.examples), GAP code, "
+                     "SnapPy's printed fundamental group, or @FILE with any of these")
+
+
+def _command_modules():
+    for info in sorted(pkgutil.iter_modules(commands.__path__), key=lambda m: m.name):
+        if not info.name.startswith("_"):
+            yield importlib.import_module(f"{commands.__name__}.{info.name}")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser with every discovered subcommand."""
+    parser = argparse.ArgumentParser(
+        prog="fpgroups",
+        description="Finitely presented groups: parse, simplify, identify, solve word problems.",
+        epilog='examples:\n  fpgroups demo\n  fpgroups invariants "<a, b | a^2, b^3>"\n'
+               '  fpgroups identify robots3 --json\n'
+               '  fpgroups dehn-sweep robots3 surface2 Z2 --processes 2\n'
+               'every COMMAND has --help with an example and --json for scripts',
+        formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for module in _command_modules():
+        p = sub.add_parser(module.NAME, help=module.HELP, description=module.HELP,
+                           epilog=getattr(module, "EPILOG", None),
+                           formatter_class=argparse.RawDescriptionHelpFormatter)
+        p.add_argument("--json", action="store_true", help="print JSON for scripts")
+        module.add_arguments(p)
+        p.set_defaults(_run=module.run)
+    return parser
+
+
+def emit(args, data: dict, text: str) -> None:
+    """Print ``data`` as JSON when ``--json`` was given, else ``text``."""
+    if getattr(args, "json", False):
+        print(json.dumps(data, indent=2, default=str))
+    else:
+        print(text)
+
+
+def load_presentation(text: str):
+    """A presentation from any of the command line's forms (see :data:`PRESENTATION_HELP`).
+
+    Examples
+    --------
+    >>> load_presentation("Z2").generators
+    ('a', 'b')
+    >>> str(load_presentation("Generators:\\n   a,b\\nRelators:\\n   abAB"))
+    '<a, b | a b a^-1 b^-1>'
+
+    Raises
+    ------
+    ParseError
+        Text that is none of these (the parser names the position).
+    FPGroupsError
+        An unreadable ``@file`` or an unknown catalogue name.
+    """
+    text = text.strip()
+    if text.startswith("@"):
+        try:
+            with open(text[1:]) as fh:
+                text = fh.read().strip()
+        except OSError as e:
+            raise FPGroupsError(f"cannot read {text[1:]!r}: {e.strerror}") from None
+    if text.startswith("<"):
+        return Presentation.parse(text)
+    if "generators:" in text.lower():
+        return from_snappy(text)
+    if "FreeGroup" in text:
+        return Presentation.from_gap(text)
+    return examples.get(text).presentation
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the command line; returns the exit code."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if getattr(args, "_run", None) is None:
+        parser.print_help()
+        return 2
+    try:
+        return int(args._run(args) or 0)
+    except FPGroupsError as e:
+        first = str(e).splitlines()[0]
+        print(f"fpgroups {args.command}: error: {first}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f"fpgroups {args.command}: interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:  # output piped into head & co.: stop quietly
+        sys.stderr.close()
+        return 0

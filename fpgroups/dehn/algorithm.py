@@ -1,0 +1,425 @@
+"""Dehn's algorithm: shorten a word by replacing more than half of a relator.
+
+:class:`DehnSolver` builds, once, an Aho-Corasick automaton over every subword that is
+longer than half of a symmetrized relator (each with its shorter replacement). A word is
+read letter by letter onto a stack together with the automaton state after each letter:
+free cancellation pops, a match replaces the top of the stack and pushes the replacement
+back onto the input. The stack never holds a match, so nothing is ever rescanned and the
+reduction takes time linear in the length of the word (times the longest relator).
+
+Dehn's algorithm always returns a word equal to its input in the group. It decides the
+word problem only for some presentations (exactly the hyperbolic groups have one); the
+solver says ``complete=True`` only with a certificate: C'(1/6) small cancellation
+(Greendlinger's lemma) or a hypothesis the caller names and vouches for. Every reduction
+can be traced, and the trace is an explicit :class:`~fpgroups.proofs.Consequence`: a
+proof, checkable by free reduction alone, that the input times the inverse of the output
+is trivial.
+
+Examples
+--------
+>>> import fpgroups as fg
+>>> s = fg.DehnSolver(fg.examples.get("surface2").presentation)
+>>> s.complete, s.is_identity("a^-1 b^-1 a b c^-1 d^-1 c d")
+(True, True)
+>>> r = s.reduce("b^-1 a b c^-1 d^-1 c d", trace=True)
+>>> s.presentation.format(r.output), r.consequence().proves(s.presentation, r.relation())
+('a', True)
+
+References
+----------
+M. Dehn, *Transformation der Kurven auf zweiseitigen Flächen*, Math. Ann. 72 (1912).
+Lyndon & Schupp, *Combinatorial Group Theory*, V.4 (Greendlinger's lemma, Theorem 4.4).
+Bhattacharya & Ghrist, *Path Homotopy Invariants*, sections 3.2-3.3.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass
+
+from ..errors import SolverError
+from ..presentation import Presentation, WordInput
+from ..proofs import Consequence, Factor
+from ..solvers.base import Solver
+from ..words import Word
+from .cancellation import small_cancellation
+
+__all__ = ["DehnSolver", "DehnReduction", "Replacement", "dehn_method", "TREFOIL_DEHN",
+           "symmetrized_with_provenance"]
+
+#: Dehn presentation of the standard 3-crossing trefoil diagram, derived by hand (one
+#: generator per bounded region; the unbounded region O is the base point, O = 1). Regions:
+#: the central triangle C and the lobes L1, L2, L3 (lobe Li between crossings i-1 and i).
+#: Around crossing i the regions are C, Li, O, L(i+1); the over-arc has C | Li on its two
+#: sides before the crossing and L(i+1) | O after it, so its Wirtinger generator gives
+#: C Li^-1 = L(i+1) O^-1, the relator ``C Li^-1 O L(i+1)^-1`` with O deleted. Eliminating
+#: C and L3 leaves L1 L2 L1 = L2 L1 L2: the trefoil group (= B3); the tests check it also
+#: by counting homomorphisms to S3 (12) and S4 (96) against ``shared/data/knots``.
+TREFOIL_DEHN = "<C, L1, L2, L3 | C L1^-1 L2^-1, C L2^-1 L3^-1, C L3^-1 L1^-1>"
+
+
+@dataclass(frozen=True)
+class Replacement:
+    """One step of Dehn's algorithm: ``removed`` at ``position`` became ``inserted``.
+
+    Attributes
+    ----------
+    position : int
+        Offset of the removed subword in the (freely reduced) word of that moment.
+    removed, inserted : Word
+        ``removed * inserted^-1`` is a cyclic permutation of a relator or its inverse.
+    factor : Factor
+        The step as a conjugate of a relator: word before times word after^-1.
+    """
+
+    position: int
+    removed: Word
+    inserted: Word
+    factor: Factor
+
+
+@dataclass(frozen=True)
+class DehnReduction:
+    """The result of a traced reduction: ``conjugator^-1 input conjugator = output`` in G.
+
+    The linear algorithm has an empty ``conjugator``; the cyclic one may rotate the word.
+
+    Attributes
+    ----------
+    input, output, conjugator : Word
+    replacements : tuple of Replacement
+    proof : Consequence
+        Proves ``conjugator^-1 input conjugator output^-1`` trivial.
+    presentation : Presentation
+    """
+
+    input: Word
+    output: Word
+    conjugator: Word
+    replacements: tuple[Replacement, ...]
+    proof: Consequence
+    presentation: Presentation
+
+    def relation(self) -> Word:
+        """The word ``conjugator^-1 input conjugator output^-1`` that the proof proves trivial."""
+        return self.input.conjugate(self.conjugator) * self.output.inverse()
+
+    def consequence(self) -> Consequence:
+        """The explicit product of conjugates of relators equal to :meth:`relation`."""
+        return self.proof
+
+    def check(self) -> None:
+        """Raise :class:`~fpgroups.errors.VerificationError` unless the proof is right."""
+        self.proof.check(self.presentation, self.relation())
+
+
+class DehnSolver(Solver):
+    """Dehn's algorithm (linear and cyclic) for a presentation.
+
+    Parameters
+    ----------
+    presentation : Presentation
+    certificate : str, optional
+        A named hypothesis the caller vouches for that makes Dehn's algorithm complete on
+        this presentation (for example ``"hyperbolic: checked with another tool"``). Without
+        it the solver is complete only when :func:`~fpgroups.dehn.cancellation` proves
+        C'(1/6). A group with a complete Dehn presentation is hyperbolic, so no hypothesis
+        can make it complete for Z^2, Z x F2, braid groups or any nontrivial knot group
+        (they contain Z^2); Weinbaum's theorem on alternating diagrams gives C(4)-T(4), a
+        solvable word problem, not Dehn completeness.
+
+    Attributes
+    ----------
+    complete : True or None
+        True only with a certificate; then a nonempty reduction proves non-triviality.
+
+    Examples
+    --------
+    >>> import fpgroups as fg
+    >>> s = DehnSolver(fg.examples.get("Z2").presentation)
+    >>> s.complete, s.normal_form("a b a^-1")
+    (None, Word([2]))
+    >>> s.is_identity("a^2 b^2 a^-2 b^-2") is None    # trivial, but Dehn cannot see it
+    True
+    """
+
+    canonical = False
+    method = "dehn"
+
+    def __init__(self, presentation: Presentation, certificate: str | None = None):
+        super().__init__(presentation)
+        if certificate is not None and (not isinstance(certificate, str) or not certificate):
+            raise SolverError(f"a Dehn certificate must be a nonempty name, got {certificate!r}")
+        self._automaton = _Automaton(presentation)
+        self._certificate = certificate
+        if certificate is None:
+            report = small_cancellation(presentation)
+            if report.dehn_complete:
+                self._certificate = report.dehn_certificate
+        self.complete = True if self._certificate is not None else None
+
+    @property
+    def certificate(self) -> str | None:
+        """Why Dehn's algorithm is complete here (None when nothing is proven)."""
+        return self._certificate
+
+    @property
+    def max_relator_length(self) -> int:
+        """Length of the longest symmetrized relator."""
+        return self._automaton.max_length
+
+    def _reduce(self, word: Word) -> Word:
+        return Word._from_reduced(tuple(self._automaton.run(word.letters, None)))
+
+    def reduce(self, w: WordInput, trace: bool = False) -> Word | DehnReduction:
+        """Dehn-reduce ``w``; with ``trace=True`` return a :class:`DehnReduction` with proof.
+
+        Tracing copies the prefix at each replacement (quadratic in the worst case); the
+        untraced reduction is linear.
+
+        Examples
+        --------
+        >>> import fpgroups as fg
+        >>> s = DehnSolver(fg.examples.get("surface2").presentation)
+        >>> s.presentation.format(s.reduce("a^-1 b^-1 a b c^-1"))   # 5 of 8 letters -> 3
+        'd^-1 c^-1 d'
+        """
+        word = self.presentation.word(w)
+        if not trace:
+            return self._reduce(word)
+        steps: list[Replacement] = []
+        out = Word._from_reduced(tuple(self._automaton.run(word.letters, steps)))
+        proof = Consequence(tuple(s.factor for s in steps))
+        return DehnReduction(word, out, Word(), tuple(steps), proof, self.presentation)
+
+    def cyclic_reduce(self, w: WordInput, trace: bool = False) -> Word | DehnReduction:
+        """Cyclic Dehn reduction: a cyclically reduced conjugate of ``w`` with no
+        more-than-half relator subword read cyclically (for conjugacy and cyclic words).
+
+        Examples
+        --------
+        >>> import fpgroups as fg
+        >>> P = fg.examples.get("robots3").presentation
+        >>> s = DehnSolver(P)
+        >>> P.format(s.reduce("d a c d^-1 c^-1 a^-1"))     # linear Dehn is stuck
+        'd a c d^-1 c^-1 a^-1'
+        >>> s.cyclic_reduce("d a c d^-1 c^-1 a^-1")         # a relator hides across the seam
+        Word([])
+        """
+        word = self.presentation.word(w)
+        auto = self._automaton
+        steps: list[Replacement] | None = [] if trace else None
+        conj = Word()
+        proof = Consequence()
+        current = Word._from_reduced(tuple(auto.run(word.letters, steps)))
+        if trace:
+            proof = Consequence(tuple(s.factor for s in steps))
+        while True:
+            m, core = current.cyclic_decomposition()
+            if trace and m:
+                proof = proof.conjugate(m)
+            conj = conj * m
+            start = auto.seam_match(core.letters)
+            if start < 0:
+                break
+            x = core[:start]
+            rotated = Word._from_reduced(core.letters[start:] + core.letters[:start])
+            conj = conj * x
+            if trace:
+                more: list[Replacement] = []
+                current = Word._from_reduced(tuple(auto.run(rotated.letters, more)))
+                proof = proof.conjugate(x) * Consequence(tuple(s.factor for s in more))
+                steps.extend(more)
+            else:
+                current = Word._from_reduced(tuple(auto.run(rotated.letters, None)))
+        if not trace:
+            return core
+        return DehnReduction(word, core, conj, tuple(steps), proof, self.presentation)
+
+    def is_identity(self, w: WordInput) -> bool | None:
+        """True if Dehn reduces ``w`` to the empty word; False only if complete; else None."""
+        return super().is_identity(w)
+
+    def long_subword(self, w: WordInput) -> tuple[int, int] | None:
+        """``(start, length)`` of a more-than-half relator subword of ``w``, or None.
+
+        Examples
+        --------
+        >>> import fpgroups as fg
+        >>> DehnSolver(fg.examples.get("Z2").presentation).long_subword("b b a b a^-1")
+        (2, 3)
+        """
+        return self._automaton.find(self.presentation.word(w).letters)
+
+
+def dehn_method(P: Presentation, **options) -> DehnSolver | None:
+    """A :class:`DehnSolver` when Dehn's algorithm is proven complete for ``P``, else None.
+
+    Suitable for :func:`fpgroups.word_problem` (the front door's registry).
+
+    Examples
+    --------
+    >>> import fpgroups as fg
+    >>> dehn_method(fg.examples.get("surface3").presentation).method
+    'dehn'
+    >>> dehn_method(fg.examples.get("Z2").presentation) is None
+    True
+    """
+    solver = DehnSolver(P, certificate=options.get("certificate"))
+    return solver if solver.complete else None
+
+
+class _Automaton:
+    """Aho-Corasick automaton over the more-than-half subwords of symmetrized relators."""
+
+    def __init__(self, P: Presentation):
+        patterns: dict[tuple, tuple] = {}
+        self.max_length = 0
+        for z, i, e, h in symmetrized_with_provenance(P):
+            n = len(z)
+            self.max_length = max(self.max_length, n)
+            letters = z.letters
+            for k in range(n // 2 + 1, n + 1):
+                s, t = letters[:k], letters[k:]
+                repl = tuple(-x for x in reversed(t))
+                old = patterns.get(s)
+                if old is None or len(repl) < len(old[1]):
+                    patterns[s] = (k, repl, i, e, h, letters)
+        alphabet = [x for g in range(1, P.n_generators + 1) for x in (g, -g)]
+        goto: list[dict[int, int]] = [{}]
+        terminal: list[tuple | None] = [None]
+        for s, data in patterns.items():
+            state = 0
+            for x in s:
+                nxt = goto[state].get(x)
+                if nxt is None:
+                    nxt = len(goto)
+                    goto[state][x] = nxt
+                    goto.append({})
+                    terminal.append(None)
+                state = nxt
+            terminal[state] = data
+        # breadth-first: failure links, complete transitions, longest-suffix outputs
+        fail = [0] * len(goto)
+        out = list(terminal)
+        delta: list[dict[int, int]] = [dict() for _ in goto]
+        queue = deque()
+        for x in alphabet:
+            nxt = goto[0].get(x)
+            if nxt is None:
+                delta[0][x] = 0
+            else:
+                delta[0][x] = nxt
+                queue.append(nxt)
+        while queue:
+            state = queue.popleft()
+            if out[state] is None:
+                out[state] = out[fail[state]]
+            for x in alphabet:
+                nxt = goto[state].get(x)
+                if nxt is None:
+                    delta[state][x] = delta[fail[state]][x]
+                else:
+                    fail[nxt] = delta[fail[state]][x]
+                    delta[state][x] = nxt
+                    queue.append(nxt)
+        self.delta = delta
+        self.out = out
+        self.patterns = patterns
+
+    def run(self, letters, steps: list | None) -> list[int]:
+        """Dehn-reduce ``letters`` (freely reduced or not); append Replacements to ``steps``."""
+        delta, out = self.delta, self.out
+        stack: list[int] = []
+        states = [0]
+        pending = list(reversed(letters))
+        pop = pending.pop
+        while pending:
+            x = pop()
+            if stack and stack[-1] == -x:
+                stack.pop()
+                states.pop()
+                continue
+            state = delta[states[-1]][x]
+            stack.append(x)
+            states.append(state)
+            match = out[state]
+            if match is not None:
+                k, repl = match[0], match[1]
+                if steps is not None:
+                    steps.append(_replacement(stack, match))
+                del stack[-k:]
+                del states[-k:]
+                pending.extend(reversed(repl))
+        return stack
+
+    def find(self, letters) -> tuple[int, int] | None:
+        """First (leftmost-ending) match in a freely reduced word: (start, length)."""
+        delta, out = self.delta, self.out
+        state = 0
+        for j, x in enumerate(letters):
+            state = delta[state][x]
+            if out[state] is not None:
+                k = out[state][0]
+                return (j - k + 1, k)
+        return None
+
+    def seam_match(self, core) -> int:
+        """Start of a match crossing the end of the cyclic word ``core`` (no match inside).
+
+        Returns -1 when there is none. Matches longer than ``core`` are ignored.
+        """
+        n = len(core)
+        if n == 0:
+            return -1
+        delta, out = self.delta, self.out
+        state = 0
+        extended = core + core[: min(n - 1, self.max_length - 1)]
+        for j, x in enumerate(extended):
+            state = delta[state][x]
+            match = out[state]
+            if match is not None and j >= n:
+                k = match[0]
+                if k <= n:
+                    return j - k + 1
+                # a longer-than-word match may hide a shorter one ending here
+                for kk in range(n, n // 2, -1):
+                    if tuple(extended[j - kk + 1: j + 1]) in self.patterns:
+                        return j - kk + 1
+        return -1
+
+
+def _replacement(stack: list[int], match: tuple) -> Replacement:
+    k, repl, i, e, h, _ = match
+    prefix = Word._from_reduced(tuple(stack[:-k]))
+    removed = Word._from_reduced(tuple(stack[-k:]))
+    factor = Factor(i, e, h * prefix.inverse())
+    return Replacement(len(prefix), removed, Word._from_reduced(repl), factor)
+
+
+def symmetrized_with_provenance(P: Presentation) -> list[tuple[Word, int, int, Word]]:
+    """Symmetrized relators ``z`` with ``(i, e, h)`` such that ``z = h^-1 r_i^e h``.
+
+    Deduplicated by word (the first provenance is kept), in the order of
+    :meth:`Presentation.symmetrized_relators`.
+
+    Examples
+    --------
+    >>> import fpgroups as fg
+    >>> P = fg.Presentation.parse("<a, b | a b a^-1 b^-1>")
+    >>> z, i, e, h = symmetrized_with_provenance(P)[1]
+    >>> z == P.relators[i].conjugate(h)
+    True
+    """
+    seen: dict[Word, tuple] = {}
+    for i, r in enumerate(P.relators):
+        u, core = r.cyclic_decomposition()
+        if not core:
+            continue
+        for e, base in ((1, core), (-1, core.inverse())):
+            t = base.letters
+            for p in range(len(t)):
+                z = Word._from_reduced(t[p:] + t[:p])
+                if z not in seen:
+                    seen[z] = (z, i, e, u * Word._from_reduced(t[:p]))
+    return list(seen.values())

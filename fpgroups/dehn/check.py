@@ -1,0 +1,241 @@
+"""Is Dehn's algorithm complete for a presentation? A proof, a counterexample, or "unknown".
+
+:func:`check_dehn` answers ``complete=True`` only with a theorem (C'(1/6), or no relators)
+or a hypothesis the caller names and vouches for; ``complete=False`` only with a
+counterexample: a word proven trivial (by an explicit product of conjugates of relators,
+checked here by free reduction, or by a rewriting system from Knuth-Bendix completion that
+rewrites it to 1: ``proof_kind`` says which) that Dehn's algorithm leaves nonempty; and ``None``
+otherwise, saying how far it searched. Whether Dehn's algorithm is complete is undecidable
+in general, so the search can only ever be bounded.
+
+The search builds trivial words as boundaries of van Kampen diagrams, gluing one relator
+at a time along a common segment (a product of few conjugates of relators, shortest
+words first, every intermediate word within ``max_length``). Words of the shape
+``u^-1 v^-1 u v`` among them, and relators of that shape, give commuting pairs; their
+commutators of powers ``[u^m, v^n]`` come with proofs from the commutator identities and
+are the typical counterexamples in groups containing Z^2 (which are never hyperbolic, so
+no presentation of them is Dehn-complete).
+
+These two strategies get half of the time and of the candidates. The third enumerates
+cyclically reduced words up to rotation and inversion, shortest first, keeping those whose
+abelianization image is 0 (exponent sums in the relators' lattice); the triviality oracle
+is a confluent system from the ordering search (a small part of the budget), or else the
+rules of a stopped completion (every rule follows from the relators, so rewriting to 1 is
+still a proof; only "not trivial" would need confluence, and it is never claimed). Then
+the diagram search resumes with what is left.
+
+Examples
+--------
+>>> import fpgroups as fg
+>>> r = fg.check_dehn(fg.examples.get("Z2").presentation, max_length=8)
+>>> r.complete, r.presentation.format(r.counterexample)
+(False, 'a^-2 b^-2 a^2 b^2')
+>>> r.proof.proves(r.presentation, r.counterexample)
+True
+>>> fg.check_dehn(fg.examples.get("surface2").presentation).complete
+True
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+from ..errors import SolverError
+from ..presentation import Presentation
+from ..proofs import Consequence
+from ..words import Word
+from ._diagram_search import _describe_system, _Search
+from .cancellation import small_cancellation
+
+__all__ = ['check_dehn', 'DehnCheck']
+
+
+@dataclass(frozen=True)
+class DehnCheck:
+    """The verdict of :func:`check_dehn`.
+
+    Attributes
+    ----------
+    presentation : Presentation
+    complete : True, False or None
+        True: proven (or certified) complete; False: a counterexample is proven; None:
+        nothing proven.
+    reason : str
+        The theorem, the hypothesis, the counterexample's story, or how far the search went.
+    certificate : str or None
+        The theorem or hypothesis behind ``complete=True``.
+    counterexample : Word or None
+        A trivial word that Dehn's algorithm does not reduce to the empty word.
+    proof : Consequence or None
+        Proves ``counterexample`` trivial (check with ``proof.check(P, counterexample)``).
+    dehn_output : Word or None
+        What (linear) Dehn's algorithm leaves of the counterexample.
+    cyclic : bool
+        True when even cyclic Dehn reduction leaves the counterexample nonempty.
+    searched : dict
+        Candidates tried, lengths reached, commuting pairs, rewriting system, seconds.
+    proof_kind : str or None
+        ``'conjugates'`` (``proof`` is a product of conjugates of relators) or
+        ``'rewriting'`` (``system`` rewrites the counterexample to the empty word).
+    system : RewritingSystem or None
+        For ``proof_kind='rewriting'``: the system found by Knuth-Bendix completion (its
+        ordering and rules are in ``to_dict()``); every rule is derived from the relators.
+    """
+
+    presentation: Presentation
+    complete: bool | None
+    reason: str
+    certificate: str | None = None
+    counterexample: Word | None = None
+    proof: Consequence | None = None
+    dehn_output: Word | None = None
+    cyclic: bool = False
+    searched: dict = field(default_factory=dict, compare=False)
+    proof_kind: str | None = None
+    system: Any = field(default=None, compare=False)
+
+    def summary(self) -> str:
+        """Human-readable verdict with the certificate or the counterexample."""
+        P = self.presentation
+        verdict = {True: "complete", False: "NOT complete", None: "unknown"}[self.complete]
+        lines = [f"Dehn's algorithm on {P}: {verdict}", f"  {self.reason}"]
+        if self.counterexample is not None:
+            lines += [f"  counterexample  {P.format(self.counterexample)}",
+                      f"  Dehn leaves     {P.format(self.dehn_output)}"]
+            if self.proof_kind == "rewriting":
+                rules = self.system.format_rules()
+                lines.append(f"  proof           rewrites to 1 under {len(rules)} rules, "
+                             f"{self.system.ordering.describe(P.generators)}")
+                lines += [f"    {rule}" for rule in rules[:12]]
+                if len(rules) > 12:
+                    lines.append(f"    ... {len(rules) - 12} more")
+                return "\n".join(lines)
+            lines.append(f"  proof           product of {len(self.proof)} conjugates of "
+                         "relators")
+            lines += [f"    {'+' if f.exponent > 0 else '-'}r{f.relator + 1} conjugated by "
+                      f"{P.format(f.conjugator)}" for f in self.proof.factors[:12]]
+            if len(self.proof) > 12:
+                lines.append(f"    ... {len(self.proof) - 12} more")
+        return "\n".join(lines)
+
+    def to_dict(self) -> dict:
+        """JSON-friendly form (words as text)."""
+        P = self.presentation
+        out = {"presentation": str(P), "complete": self.complete, "reason": self.reason,
+               "certificate": self.certificate, "searched": dict(self.searched)}
+        if self.counterexample is not None:
+            out.update(counterexample=P.format(self.counterexample),
+                       dehn_output=P.format(self.dehn_output), cyclic=self.cyclic,
+                       proof_kind=self.proof_kind)
+            if self.proof_kind == "rewriting":
+                out["proof"] = self.system.to_dict()      # ordering, rules, confluent
+            else:
+                out["proof"] = [{"relator": f.relator, "exponent": f.exponent,
+                                 "conjugator": P.format(f.conjugator)}
+                                for f in self.proof.factors]
+        return out
+
+
+def check_dehn(P: Presentation, max_length: int = 12, max_seconds: float = 5.0,
+               hypothesis: str | None = None, max_candidates: int = 100_000) -> DehnCheck:
+    """Prove Dehn's algorithm complete for ``P``, or find a proven counterexample.
+
+    Parameters
+    ----------
+    P : Presentation
+    max_length : int
+        Longest trivial word built by the diagram search (commutators of powers may be
+        up to four times longer); raised to the longest relator's length + 2 if smaller.
+    max_seconds : float
+        Time budget of the search (checked between candidates, every 1024 enumerated
+        words, and inside Knuth-Bendix completion).
+    hypothesis : str, optional
+        A named hypothesis the caller certifies (e.g. ``"hyperbolic: checked with
+        another tool"``). It is reported as the certificate unless the search proves a
+        counterexample, which refutes it (as it refutes the common misreading of
+        Weinbaum's theorem for knot diagrams: knot groups contain Z^2).
+    max_candidates : int
+        Cap on the number of trivial words tried (the diagram search's first phase gets
+        half of it).
+
+    Returns
+    -------
+    DehnCheck
+
+    Raises
+    ------
+    SolverError
+        If ``P`` is not a Presentation or a bound is not positive.
+
+    Examples
+    --------
+    >>> import fpgroups as fg
+    >>> r = check_dehn(fg.examples.get("robots3").presentation)
+    >>> r.complete, r.cyclic
+    (False, True)
+    """
+    if not isinstance(P, Presentation):
+        raise SolverError(f"check_dehn needs an fpgroups.Presentation, got {type(P).__name__}")
+    for name, value in (("max_length", max_length), ("max_seconds", max_seconds),
+                        ("max_candidates", max_candidates)):
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise SolverError(f"check_dehn bound {name} must be a number, got {value!r}")
+    if max_length < 1 or max_seconds <= 0 or max_candidates < 1:
+        raise SolverError(f"check_dehn bounds must be positive (max_length={max_length}, "
+                          f"max_seconds={max_seconds}, max_candidates={max_candidates})")
+    sc = small_cancellation(P)
+    if sc.dehn_complete:
+        return DehnCheck(P, True, sc.dehn_certificate, certificate=sc.dehn_certificate,
+                         searched={"candidates": 0})
+    # gluing needs room for a whole relator: raise the bound to the longest one + 2
+    longest = max((len(r.cyclically_reduce()) for r in P.relators), default=0)
+    max_length = max(max_length, longest + 2)
+    # strategies 1-2 (diagrams, commutators) get half of the time and of the candidates;
+    # then strategy 3 (enumeration with a rewriting system as the triviality oracle) until
+    # the budget ends or every length is done; then the diagram search resumes
+    start = time.monotonic()
+    search = _Search(P, max_length, start + max_seconds / 2, max(1, max_candidates // 2))
+    search.run()
+    search.deadline, search.cap = start + max_seconds, max_candidates
+    if search.strong is None and not search._out_of_budget():
+        search.stopped = ""
+        search.enumerate_trivial()
+        if search.strong is None and not search.exhausted and not search._out_of_budget():
+            search.stopped = ""
+            search.run()
+    stats = search.stats()
+    found = search.best()
+    if found is not None:
+        word, proof, out, cyclic, kind = found
+        how = ("even cyclic Dehn reduction leaves it nonempty" if cyclic else
+               "linear Dehn reduction leaves it nonempty (cyclic reduction removes it)")
+        system = None
+        if kind == "rewriting":
+            system = search.system
+            assert system.is_identity(word) is True  # never report an unchecked proof
+            reason = (f"counterexample of length {len(word)}, found by enumerating "
+                      f"cyclically reduced words with trivial abelianization and proven "
+                      f"trivial by rewriting: {_describe_system(P, system)} rewrites it to "
+                      f"1; {how}")
+        else:
+            proof.check(P, word)  # never report an unchecked proof
+            reason = (f"counterexample of length {len(word)}, trivial by a product of "
+                      f"{len(proof)} conjugates of relators; {how}")
+        if hypothesis:
+            reason += f"; this refutes the supplied hypothesis {hypothesis!r}"
+        return DehnCheck(P, False, reason, counterexample=word, proof=proof, dehn_output=out,
+                         cyclic=cyclic, searched=stats, proof_kind=kind, system=system)
+    if hypothesis:
+        return DehnCheck(P, True, f"by the caller's hypothesis {hypothesis!r} (not proven "
+                         f"here; no counterexample among {stats['candidates']} trivial words)",
+                         certificate=hypothesis, searched=stats)
+    how = ("the diagram search was exhausted" if stats["exhausted"] else
+           f"the search stopped ({stats['stopped']})")
+    return DehnCheck(P, None,
+                     f"nothing proven: {stats['candidates']} trivial words tried (diagrams "
+                     f"with every word of length <= {max_length}, reached length "
+                     f"{stats['max_length_reached']}; commutators of powers of "
+                     f"{stats['commuting_pairs']} commuting pairs); {how}; "
+                     f"{search.enumeration_story()}", searched=stats)

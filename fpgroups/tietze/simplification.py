@@ -1,0 +1,207 @@
+"""The ``simplify`` strategy: Tietze moves to a fixed point, never losing the isomorphism.
+
+In the spirit of GAP's ``SimplifiedFpGroup`` / ``TzGo`` (Havas, Kenne, Richardson,
+Robertson): repeat
+
+1. *clean*: cyclically reduce relators, drop trivial ones and duplicates (equal up to
+   cyclic permutation and inversion);
+2. *shorten*: when a cyclic subword of one relator is more than half of (a cyclic
+   permutation of) another relator or its inverse, replace it by the shorter rest; this
+   includes sympy's reduction of powers modulo a relator ``g^n``;
+3. *eliminate*: among the generators occurring exactly once in some relator, eliminate
+   the one whose substitution grows the total relator length least;
+
+until nothing changes. Every step is a move of :mod:`fpgroups.tietze` carrying explicit
+proofs, so the returned isomorphism verifies by free reduction alone.
+
+Examples
+--------
+>>> import fpgroups as fg
+>>> P = fg.examples.get("robots3").presentation
+>>> Q, iso = fg.simplify(P)
+>>> Q.n_generators, Q.total_length()
+(3, 12)
+>>> iso.verify().proven
+True
+
+References
+----------
+G. Havas, P. E. Kenne, J. S. Richardson, E. F. Robertson, "A Tietze transformation
+program", in *Computational Group Theory* (1984), 69-73; GAP's ``tietze.gi``.
+"""
+
+from __future__ import annotations
+
+from ..errors import TietzeError
+from ..homomorphism import Isomorphism
+from ..presentation import Presentation
+from ..proofs import Consequence, Factor
+from ..words import Word
+from .moves import eliminate_generator, relabel, remove_relator, replace_relator
+
+__all__ = ["simplify", "clean", "shorten"]
+
+
+def simplify(P: Presentation, *, eliminate: bool = True, max_rounds: int = 10_000
+             ) -> tuple[Presentation, Isomorphism]:
+    """Simplify a presentation by Tietze moves.
+
+    Parameters
+    ----------
+    P : Presentation
+    eliminate : bool
+        Eliminate generators (default True); False only cleans and shortens relators.
+    max_rounds : int
+        A bound on the number of moves (each move shortens or removes something, so the
+        procedure terminates anyway; the bound only guards against surprises).
+
+    Returns
+    -------
+    (Q, iso) : tuple
+        The simplified presentation and an :class:`~fpgroups.homomorphism.Isomorphism`
+        ``P -> Q`` whose ``verify()`` needs no solver.
+
+    Examples
+    --------
+    >>> import fpgroups as fg
+    >>> Q, iso = fg.simplify(fg.Presentation.parse("<a, b | a^2, a^5 b^3>"))
+    >>> str(Q)
+    '<b | b^6>'
+    """
+    if not isinstance(P, Presentation):
+        raise TietzeError(f"simplify needs an fpgroups.Presentation, got {type(P).__name__}")
+    if isinstance(max_rounds, bool) or not isinstance(max_rounds, int) or max_rounds < 0:
+        raise TietzeError(f"max_rounds must be a non-negative integer, got {max_rounds!r}")
+    Q, iso = relabel(P)  # identity move: the chain always has a start
+    for _ in range(max_rounds):
+        Q, iso = clean(Q, iso)
+        Q, iso, shortened = shorten(Q, iso)
+        if shortened:
+            continue
+        if not eliminate:
+            break
+        move = _best_elimination(Q)
+        if move is None:
+            break
+        Q, step = eliminate_generator(Q, *move)
+        iso = iso.then(step)
+    return _prefer_positive(Q, iso)
+
+
+def _prefer_positive(Q: Presentation, iso: Isomorphism) -> tuple[Presentation, Isomorphism]:
+    """Write a relator with more inverse letters than positive ones as its inverse."""
+    for k, r in enumerate(Q.relators):
+        if 2 * sum(1 for x in r if x < 0) > len(r):
+            Q, step = replace_relator(Q, k, r.inverse())
+            iso = iso.then(step)
+    return Q, iso
+
+
+def clean(Q: Presentation, iso: Isomorphism) -> tuple[Presentation, Isomorphism]:
+    """Cyclically reduce relators and drop trivial and duplicate ones (moves appended)."""
+    for k, r in enumerate(Q.relators):
+        if not r.is_cyclically_reduced():
+            Q, step = replace_relator(Q, k, r.cyclically_reduce())
+            iso = iso.then(step)
+    k = 0
+    seen: set[Word] = set()
+    while k < len(Q.relators):
+        r = Q.relators[k]
+        key = r.cyclic_normal_form()
+        if not r or key in seen:
+            Q, step = remove_relator(Q, k)
+            iso = iso.then(step)
+            continue
+        seen.add(key)
+        k += 1
+    return Q, iso
+
+
+def shorten(Q: Presentation, iso: Isomorphism) -> tuple[Presentation, Isomorphism, bool]:
+    """Apply the best length-reducing substitution, if any (relators cyclically reduced)."""
+    found = _best_substitution(Q.relators)
+    if found is None:
+        return Q, iso, False
+    i, j, p, e, q, L = found
+    ri, rj = Q.relators[i], Q.relators[j]
+    D = rj if e == 1 else rj.inverse()
+    d1 = D[:q]
+    R = D[q:] * d1
+    A = ri[:p]
+    Rt = ri[p:] * A
+    new = R.inverse() * Rt
+    a, c = new.cyclic_decomposition()
+    proof = Consequence((Factor(j, -e, d1), Factor(i, 1, A))).conjugate(a)
+    back = Consequence((Factor(j, e, d1 * A.inverse()), Factor(i, 1, a.inverse() * A.inverse())))
+    Q, step = replace_relator(Q, i, c, proof, back)
+    return Q, iso.then(step), True
+
+
+def _best_substitution(rels: tuple[Word, ...]):
+    """(i, j, p, e, q, L): the substitution shortening relator i most, or None.
+
+    Relator i read cyclically from position p agrees for L letters with the rotation
+    by q of relator j to the power e, and 2L > len(relator j).
+    """
+    rotations: dict[int, list[tuple[int, int, int, tuple]]] = {}
+    for j, rj in enumerate(rels):
+        m = len(rj)
+        for e, D in ((1, rj.letters), (-1, rj.inverse().letters)):
+            for q in range(m):
+                R = D[q:] + D[:q]
+                rotations.setdefault(R[0], []).append((j, e, q, R))
+    best, best_gain = None, 0
+    for i, ri in enumerate(rels):
+        t = ri.letters
+        n = len(t)
+        if n == 0:
+            continue
+        for p in range(n):
+            for j, e, q, R in rotations.get(t[p], ()):
+                if j == i:
+                    continue
+                m = len(R)
+                L = 1
+                limit = min(m, n)
+                while L < limit and t[(p + L) % n] == R[L]:
+                    L += 1
+                if 2 * L <= m:
+                    continue
+                Rt = Word._from_reduced(t[p:] + t[:p])
+                new = Word._from_reduced(R).inverse() * Rt
+                gain = n - len(new.cyclically_reduce())
+                if gain > best_gain:
+                    best, best_gain = (i, j, p, e, q, L), gain
+    return best
+
+
+def _best_elimination(Q: Presentation):
+    """(generator, relator) whose elimination grows the total length least, or None."""
+    best, best_key = None, None
+    rels = Q.relators
+    for k, r in enumerate(rels):
+        counts: dict[int, int] = {}
+        for x in r:
+            counts[abs(x)] = counts.get(abs(x), 0) + 1
+        for g, c in counts.items():
+            if c != 1:
+                continue
+            pos = next(i for i, x in enumerate(r) if abs(x) == g)
+            u = r[pos + 1:] * r[:pos]
+            value = u.inverse() if r[pos] > 0 else u
+            growth = -len(r)
+            for j, s in enumerate(rels):
+                if j != k and g in s.generators_used():
+                    growth += len(_substitute(s, g, value).cyclically_reduce()) - len(s)
+            key = (growth, len(r), g, k)
+            if best_key is None or key < best_key:
+                best, best_key = (g, k), key
+    return best
+
+
+def _substitute(w: Word, g: int, value: Word) -> Word:
+    out = Word()
+    inv = value.inverse()
+    for x in w:
+        out = out * (value if x == g else inv if x == -g else Word._from_reduced((x,)))
+    return out
