@@ -1,4 +1,4 @@
-"""Shared test configuration: hypothesis profiles and the path to ``shared/data``."""
+"""Shared test configuration: hypothesis profiles and the reference data in ``tests/data``."""
 
 from __future__ import annotations
 
@@ -7,6 +7,7 @@ import os
 from pathlib import Path
 
 import pytest
+from _support.data import DATA
 from hypothesis import HealthCheck, settings
 
 # "ci" (the default) is derandomized so that a run is reproducible and CI cannot flake;
@@ -17,18 +18,15 @@ settings.register_profile("thorough", deadline=None, max_examples=1000,
                           suppress_health_check=[HealthCheck.too_slow])
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
 
-DATA = Path(__file__).resolve().parents[2] / "shared" / "data"
 
 
 @pytest.fixture(scope="session")
 def shared_data() -> Path:
-    """``shared/data`` beside the checkout (CI lays a copy there); skip if absent."""
-    if not DATA.is_dir():
-        pytest.skip(f"shared data folder {DATA} not found")
+    """``tests/data``: the reference data, kept in the repository."""
     return DATA
 
 
 @pytest.fixture(scope="session")
 def groups_json(shared_data) -> list[dict]:
-    """The entries of ``shared/data/groups.json``."""
+    """The entries of ``tests/data/groups.json``."""
     return json.loads((shared_data / "groups.json").read_text())["groups"]

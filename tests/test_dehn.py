@@ -15,7 +15,7 @@ import fpgroups as fg
 from fpgroups.dehn.algorithm import TREFOIL_DEHN, DehnSolver, dehn_method, symmetrized_with_provenance
 from fpgroups.words import Word
 
-DATA = Path(__file__).resolve().parents[2] / "shared" / "data"
+from _support.data import DATA
 NAMES = fg.examples.names()
 COMPLETE = ["F2", "surface2", "surface3", "modular"]          # C'(1/6) (or free)
 SOLVERS = {name: DehnSolver(fg.examples.get(name).presentation) for name in NAMES}
@@ -211,8 +211,6 @@ def test_trefoil_dehn_presentation_is_the_trefoil_group():
     # every homomorphism is fixed by L1, L2 (they generate), so the count is exact
     counts = {"S3": count(3), "S4": count(4)}
     path = DATA / "knots" / "invariants.json"
-    if not path.exists():
-        pytest.skip(f"shared data not found at {path}")
     expected = json.loads(path.read_text())["curves"]["3_1"]["homomorphisms"]
     assert counts == {"S3": expected["S3"]["homs"], "S4": expected["S4"]["homs"]}
 

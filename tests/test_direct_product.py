@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 import fpgroups as fg
 from fpgroups.solvers.direct_product import DirectProductSolver, direct_product_presentation
 from fpgroups.proofs import Consequence, Factor
-from strategies import words
+from _support.strategies import words
 
 
 @pytest.mark.parametrize("m, k", [(1, 2), (2, 0), (3, 0), (2, 3), (1, 0)])

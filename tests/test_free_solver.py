@@ -7,7 +7,7 @@ from hypothesis import given
 
 import fpgroups as fg
 from fpgroups import FreeSolver, Presentation, SolverError, Word
-from strategies import words
+from _support.strategies import words
 
 
 def test_front_door_on_free_groups():

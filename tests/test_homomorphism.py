@@ -10,7 +10,7 @@ import fpgroups as fg
 from fpgroups import proofs as pf
 from fpgroups.proofs import Consequence, Factor
 
-from strategies import words
+from _support.strategies import words
 
 Z2 = fg.Presentation.parse("<a, b | [a, b]>")
 F2 = fg.Presentation.parse("<x, y>")

@@ -7,7 +7,7 @@ from hypothesis import given, settings
 
 import fpgroups as fg
 from fpgroups import ParseError, Presentation, Word
-from strategies import presentations
+from _support.strategies import presentations
 
 
 @given(presentations())

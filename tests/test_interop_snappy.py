@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 import fpgroups as fg
 from fpgroups.errors import ParseError, UnknownGeneratorError
 from fpgroups.interop.snappy import from_snappy, snappy_word, to_snappy
-from strategies import words
+from _support.strategies import words
 
 # SnapPy 3.x, Manifold('m004').fundamental_group() (the figure-eight knot complement),
 # with its meridian() and longitude()

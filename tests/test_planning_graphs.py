@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 
 from planning import Graph, PlanningError, grid_graph, joint_grid_graph
 from planning.labels import LabelledGraph, LabelTable
-from planning_toys import DiskRaySpace
+from _support.planning_toys import DiskRaySpace
 
 
 @pytest.mark.parametrize("shape,conn,edges", [

@@ -8,7 +8,7 @@ from hypothesis import strategies as st
 
 import fpgroups as fg
 from fpgroups import InvalidPresentationError, InvalidWordError, ParseError, Presentation, UnknownGeneratorError, Word
-from strategies import presentations, words
+from _support.strategies import presentations, words
 
 ROBOTS = fg.examples.ROBOTS3
 

@@ -13,7 +13,7 @@ from fpgroups import examples
 from fpgroups.invariants.abelian import abelian_invariants
 
 from test_tietze import random_chain
-from strategies import words
+from _support.strategies import words
 
 ZXF2 = fg.Presentation.parse("<a, p, q | [a, p], [a, q]>")
 

@@ -19,15 +19,13 @@ from fpgroups.rewriting.orderings import CustomOrdering, ShortLex, Wreath, as_or
 from fpgroups.proofs import Consequence, Factor
 from fpgroups.rewriting.system import RewritingSystem, knuth_bendix
 
-DATA = Path(__file__).resolve().parents[2] / "shared" / "data"
+from _support.data import DATA
 FINITE = [n for n in examples.names() if isinstance(examples.get(n).facts["order"], int)]
 SMALL_FINITE = [n for n in FINITE if n != "Fib25"]  # sympy's coset enumeration stalls on F(2,5)
 
 
 def _groups_json():
     path = DATA / "groups.json"
-    if not path.exists():
-        pytest.skip(f"{path} is absent (shared data is not beside this checkout)")
     return json.loads(path.read_text())["groups"]
 
 

@@ -13,7 +13,7 @@ from fpgroups.proofs import lift_generator_proofs
 from fpgroups.invariants.abelian import abelian_invariants
 from fpgroups.proofs import Consequence, Factor
 
-from strategies import words
+from _support.strategies import words
 
 SMALL = ["Z2", "ZxF2", "robots3", "robots3_abbreviated", "B3", "P3", "trefoil",
          "trefoil_torus", "figure_eight", "klein_bottle", "BS12", "ZxZ2", "modular", "S3",

@@ -15,9 +15,10 @@ from topo.crossings import IrregularProjectionError
 from topo.errors import GeometryError, ObstacleCollisionError
 from topo.knots import LinkComplement
 
-DATA = Path(__file__).resolve().parents[2] / "shared" / "data" / "knots"
-needs_data = pytest.mark.skipif(not DATA.exists(), reason="shared/data/knots not present")
-INV = json.loads((DATA / "invariants.json").read_text())["curves"] if DATA.exists() else {}
+from _support.data import DATA as _DATA
+
+DATA = _DATA / "knots"
+INV = json.loads((DATA / "invariants.json").read_text())["curves"]
 _CACHE = {}
 
 
@@ -32,7 +33,6 @@ def abel_rank(P):
     return sum(1 for a in fg.abelian_invariants(P) if a == 0)
 
 
-@needs_data
 @pytest.mark.parametrize("name", sorted(INV))
 def test_reference_invariants(name):
     K, ref = space(name), INV[name]
@@ -48,7 +48,6 @@ def test_reference_invariants(name):
         assert fg.count_homomorphisms(P, "S3").homs == ref["homomorphisms"]["S3"]["homs"]
 
 
-@needs_data
 @pytest.mark.parametrize("name", sorted(INV))
 def test_dehn_wirtinger_isomorphism_is_proven(name):
     K = space(name)
@@ -56,7 +55,6 @@ def test_dehn_wirtinger_isomorphism_is_proven(name):
     assert record.proven and record.methods() == ["explicit proof"] or not record.checks
 
 
-@needs_data
 def test_relators_equal_loop_words_and_rule():
     K = space("5_2")
     for c, rel in enumerate(K.presentation.relators):
@@ -119,7 +117,6 @@ def _meridian_loop(K, piece, size=None):
     return loop @ K.frame
 
 
-@needs_data
 @pytest.mark.parametrize("name", ["3_1", "4_1", "hopf", "torus_3_8"])
 def test_meridians_map_to_generators_of_h1(name):
     K = space(name)
@@ -144,7 +141,6 @@ def _gauss_linking(loop, curve):
                  / (4 * np.pi))
 
 
-@needs_data
 def test_linking_numbers_from_words_match_gauss_integral():
     K = space("hopf")
     iso, comps = K.dehn_to_wirtinger(), K.wirtinger_components()

@@ -9,7 +9,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from fpgroups import InvalidWordError, Word, free_reduce
-from strategies import letters, words
+from _support.strategies import letters, words
 
 
 def naive_reduce(seq):

@@ -26,7 +26,7 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from planning_toys import baseline_classes, baseline_graph, baseline_robots  # noqa: E402
+from _support.planning_toys import baseline_classes, baseline_graph, baseline_robots  # noqa: E402
 
 from fpgroups import Word  # noqa: E402
 from planning import grid_graph, homotopy_classes, joint_grid_graph  # noqa: E402

@@ -27,13 +27,11 @@ from fpgroups.rewriting.ordering_search import search_orderings
 from fpgroups.rewriting.orderings import ShortLex
 from fpgroups.rewriting.system import knuth_bendix
 
-DATA = Path(__file__).resolve().parents[3] / "shared" / "data"
+from _support.data import DATA
 
 
 def _known_complete():
     path = DATA / "groups.json"
-    if not path.exists():
-        return []
     return [g for g in json.loads(path.read_text())["groups"]
             if g["finite_complete_rewriting_system_known"] == "yes"]
 
@@ -76,7 +74,6 @@ def _check(g, found):
     assert size == (g["order"] if isinstance(g["order"], int) else math.inf), g["id"]
 
 
-@pytest.mark.skipif(not GROUPS, reason="shared/data/groups.json is absent")
 @pytest.mark.parametrize("g", GROUPS, ids=IDS)
 def test_bench_ordering_search(benchmark, g):
     P = fg.Presentation.from_dict(g)
@@ -84,7 +81,6 @@ def test_bench_ordering_search(benchmark, g):
     _check(g, found)
 
 
-@pytest.mark.skipif(not GROUPS, reason="shared/data/groups.json is absent")
 @pytest.mark.parametrize("g", [g for g in GROUPS if g["relators"]],
                          ids=[g["id"] for g in GROUPS if g["relators"]])
 def test_bench_libsemigroups_shortlex(benchmark, g):
@@ -98,7 +94,6 @@ def test_bench_libsemigroups_shortlex(benchmark, g):
         assert classes == expected or (expected == math.inf and classes > 10 ** 9)
 
 
-@pytest.mark.skipif(not GROUPS, reason="shared/data/groups.json is absent")
 def test_table_against_libsemigroups():
     """Every 'yes' group within 2 s, median < 20 ms; prints the table (run with -s)."""
     try:

@@ -23,14 +23,13 @@ import pytest
 
 import fpgroups as fg
 
-DATA = Path(__file__).resolve().parents[3] / "shared" / "data"
+from _support.data import DATA
 
 
 def entries() -> list[tuple[str, fg.Presentation]]:
     out = [(name, ex.presentation) for name, ex in fg.examples.catalogue().items()]
-    if (DATA / "groups.json").is_file():
-        groups = json.loads((DATA / "groups.json").read_text())["groups"]
-        out += [(f"groups.json:{g['id']}", fg.Presentation.from_dict(g)) for g in groups]
+    groups = json.loads((DATA / "groups.json").read_text())["groups"]
+    out += [(f"groups.json:{g['id']}", fg.Presentation.from_dict(g)) for g in groups]
     return out
 
 
