@@ -8,6 +8,13 @@ The demo is ``python -m planning demo planar --plot demo-planar.png``: the paper
 five homotopy classes printed and drawn; ``python3 run.py demo tori --plot t.png`` runs
 another scenario. The tests include the doctests, the notebooks and the benchmarks (once).
 Needs only Python 3.10+ and access to the package registry.
+
+    python3 run.py demo [SCENARIO ...]   the demo (default: Figure 4)
+    python3 run.py test [--thorough] [PYTEST ARGS ...]
+                                         the suite; --thorough runs hypothesis's
+                                         'thorough' profile (1000 fresh random examples
+                                         per property instead of 60 derandomized ones)
+    python3 run.py lint                  ruff check and mypy (as CI runs them)
 """
 
 from __future__ import annotations
@@ -50,7 +57,7 @@ def ensure_env() -> None:
 
 
 def main(argv: list[str]) -> int:
-    if not argv or argv[0] not in ("demo", "test", "setup"):
+    if not argv or argv[0] not in ("demo", "test", "setup", "lint"):
         print(__doc__)
         return 2
     ensure_env()
@@ -60,7 +67,17 @@ def main(argv: list[str]) -> int:
     if command == "demo":
         args = rest or DEMO_DEFAULT
         return subprocess.run([str(PY), "-m", "planning", "demo", *args], cwd=ROOT).returncode
-    code = subprocess.run([str(PY), "-m", "pytest", *rest], cwd=ROOT).returncode
+    if command == "lint":
+        code = subprocess.run([str(PY), "-m", "ruff", "check", "."], cwd=ROOT).returncode
+        if code == 0:
+            code = subprocess.run([str(PY), "-m", "mypy", "fpgroups"], cwd=ROOT).returncode
+        return code
+    env = dict(os.environ)
+    if "--thorough" in rest:
+        rest = [a for a in rest if a != "--thorough"]
+        env["HYPOTHESIS_PROFILE"] = "thorough"
+    code = subprocess.run([str(PY), "-m", "pytest", "--nbmake", *rest], cwd=ROOT,
+                          env=env).returncode
     if code == 5:  # pytest: no tests collected
         _say("pytest collected no tests: treating that as a failure")
         return 1

@@ -33,7 +33,7 @@ from planning import grid_graph, homotopy_classes, joint_grid_graph  # noqa: E40
 from planning.braids import braid_distinct_pairs  # noqa: E402
 from planning.labels import LabelledGraph  # noqa: E402
 
-topo = pytest.importorskip("topo")
+import topo  # noqa: E402
 
 FULL = bool(os.environ.get("PLANNING_BENCH_FULL"))
 N = 400 if FULL else 80
@@ -84,7 +84,7 @@ def test_planar_baseline_astar(benchmark, planar, planar_reference):
 
 
 def test_planar_scipy_floor(benchmark, planar):
-    csgraph = pytest.importorskip("scipy.sparse.csgraph")
+    csgraph = pytest.importorskip("scipy.sparse.csgraph", reason="needs scipy (the test extra)")
     space, G, L, s, g = planar
     A = G.to_scipy()
     d = benchmark(lambda: csgraph.dijkstra(A, indices=s))
@@ -100,10 +100,8 @@ ROBOT_GOAL = ROBOT_START[::-1].copy()
 def robots():
     import fpgroups as fg
     space = topo.CoordinationSpace(3)
-    try:
-        solver = fg.word_problem(space.presentation)
-    except fg.SolverError as e:
-        pytest.skip(f"no solver for the robots' group yet: {e}")
+    solver = fg.word_problem(space.presentation)   # a headline claim: must not regress
+    assert solver.complete is True
     return space, solver
 
 
@@ -156,7 +154,7 @@ def test_robots3_dijkstra(benchmark, robots):
 
 
 def test_robots3_scipy_floor(benchmark, robots):
-    csgraph = pytest.importorskip("scipy.sparse.csgraph")
+    csgraph = pytest.importorskip("scipy.sparse.csgraph", reason="needs scipy (the test extra)")
     start, goal = _robots_scene()
     J = joint_grid_graph(grid_graph((SIDE, SIDE), connectivity=4), 3)
     A = J.to_graph().to_scipy()

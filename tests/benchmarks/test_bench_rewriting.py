@@ -42,7 +42,7 @@ IDS = [g["id"] for g in GROUPS]
 
 def _libsemigroups_shortlex(P, seconds):
     """libsemigroups' Knuth-Bendix (shortlex, letters a A b B ... as 0 1 2 3 ...)."""
-    ls = pytest.importorskip("libsemigroups_pybind11")
+    ls = pytest.importorskip("libsemigroups_pybind11", reason="needs the bench extra")
     from libsemigroups_pybind11 import presentation as lp
     ls.ReportGuard(False)
     n = P.n_generators

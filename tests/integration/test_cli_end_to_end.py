@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 FPGROUPS_COMMANDS = ["convert", "demo", "dehn-check", "dehn-sweep", "identify", "invariants",
                      "kb", "simplify"]
 
@@ -121,8 +121,7 @@ def test_console_scripts_are_installed():
     bindir = Path(sys.executable).parent
     for script in ("fpgroups", "hplan"):
         exe = bindir / script
-        if not exe.exists():
-            pytest.skip(f"{exe} not installed (project not pip-installed in this env)")
+        assert exe.exists(), f"{exe} not installed: install the project as the README says"
         p = subprocess.run([str(exe), "--help"], capture_output=True, text=True, timeout=60)
         assert p.returncode == 0 and "examples:" in p.stdout
 
@@ -139,7 +138,6 @@ def test_readme_commands_are_the_ones_ci_runs():
 
 
 def test_progress_bar_shows_on_a_terminal_only():
-    pytest.importorskip("tqdm")
     pty = pytest.importorskip("pty")
     import fcntl
     import struct

@@ -88,12 +88,8 @@ def test_round_trip_with_complete_solver(data):
     """Where the front door gives a complete solver, it agrees with the proofs."""
     P = fg.examples.get(data.draw(st.sampled_from(["Z2", "ZxF2", "robots3", "P3"]))).presentation
     Q, iso = random_chain(data, P, data.draw(st.integers(1, 4)))
-    try:
-        solver = fg.word_problem(P)
-    except fg.SolverError:
-        pytest.skip("no solver for this presentation")
-    if solver.complete is not True:
-        pytest.skip("solver not complete")
+    solver = fg.word_problem(P)
+    assert solver.complete is True   # headline: complete on Z2, ZxF2, robots3 and P3
     w = data.draw(words(P.n_generators, 10))
     assert solver.equal(w, iso.inverse(iso(w))) is True
 

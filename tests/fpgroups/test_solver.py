@@ -100,8 +100,8 @@ def test_robots3_is_canonical_and_known_relations_hold(solvers):
 @pytest.fixture(scope="module")
 def robots_recognition():
     recognition = fg.recognize(examples.get("robots3").presentation)
-    if recognition is None or recognition.name != "Z x F2":
-        pytest.skip("fpgroups.recognition does not identify robots3 as Z x F2")
+    # a headline claim (README): a regression must fail, not skip
+    assert recognition.name == "Z x F2", "robots3 is no longer recognized as Z x F2"
     return recognition
 
 
@@ -223,3 +223,23 @@ def test_standard_form_is_fast_on_long_robot_words():
     nf = s.normal_form(w)
     assert s.normal_form(nf) == nf
     assert s.equal(w, nf) is True
+
+
+# -- the front door's cache ------------------------------------------------------------------
+def test_cached_hypothesis_solver_does_not_answer_calls_without_the_hypothesis(monkeypatch):
+    import warnings
+
+    from fpgroups import front_door
+    # leave Knuth-Bendix out so that the hypothesis route is the one taken, every run
+    monkeypatch.setattr(front_door, "METHODS",
+                        [(n, m) for n, m in front_door.METHODS if n != "knuth-bendix"])
+    front_door.clear_cache()
+    P = fg.Presentation.parse("<a, b | a^2 b^2 a^-1 b a b^-3>")   # not C'(1/6)
+    s = fg.word_problem(P, budget=0.1, dehn_hypothesis="a claim nobody proved")
+    assert s.method == "dehn"
+    assert s.complete is True and "a claim nobody proved" in s.certificate
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        plain = fg.word_problem(P, budget=0.1)
+    assert plain is not s
+    assert plain.complete is not True or "a claim nobody proved" not in str(plain.certificate)

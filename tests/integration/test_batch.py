@@ -19,7 +19,7 @@ NAMES = ["F2", "Z2", "surface2", "robots3", "trefoil"]
 
 @pytest.fixture(scope="module")
 def client(tmp_path_factory):
-    distributed = pytest.importorskip("distributed", reason="the test extra has distributed")
+    distributed = pytest.importorskip("distributed", reason="needs the batch extra (dask.distributed)")
     cluster = distributed.LocalCluster(
         n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
         local_directory=str(tmp_path_factory.mktemp("dask")))

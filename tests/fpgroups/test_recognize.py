@@ -45,11 +45,10 @@ def _robots():
 def test_robots_isomorphism_against_knuth_bendix(w):
     """Independent check: complete rewriting systems agree with the isomorphism."""
     P, r, solvers = _robots()
-    if solvers is None:
-        pytest.skip("no word-problem solver available")
+    # headline claims (README): the front door is complete on Z x F2 and robots3
+    assert solvers is not None, "no word-problem solver for robots3 / Z x F2"
     solver, solver_p = solvers
-    if solver.complete is not True:
-        pytest.skip("solver not complete")
+    assert solver.complete is True and solver_p.complete is True
     a = ZXF2.word("a")
     # the round trip is the identity of P, decided by P's own rewriting system
     if solver_p.complete is True:
@@ -140,12 +139,8 @@ def test_papers_substitution_gives_commuting_elements():
     """With p = cd, q = dac (the paper's substitution) p and q commute in this reading,
     so {a, p, q} cannot be a Z x F2 basis; the proven centre is a c d instead."""
     P = examples.get("robots3").presentation
-    try:
-        solver = fg.word_problem(P)
-    except fg.SolverError:
-        pytest.skip("no solver available")
-    if solver.complete is not True:
-        pytest.skip("solver not complete")
+    solver = fg.word_problem(P)
+    assert solver.complete is True   # a headline claim: a regression must fail
     assert solver.is_identity("(c d)^-1 (d a c)^-1 (c d) (d a c)") is True
     assert solver.is_identity("c^-1 d^-1 c d") is False  # but c, d generate a free group
 

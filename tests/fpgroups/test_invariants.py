@@ -159,3 +159,15 @@ def test_invariants_command(capsys):
     assert main(["invariants", "--json", "<x, y | [x, y]>", "--meridians", "0,1",
                  "--groups", ""]) == 0
     assert '"alexander": "t - 1"' in capsys.readouterr().out
+
+
+# -- the Alexander polynomial is an invariant of the group ---------------------------------
+def test_alexander_polynomial_does_not_depend_on_the_orientation_of_t():
+    # found by hypothesis in test_invariants_unchanged_by_tietze_moves: inverting b in
+    # BS(1,2) changed 2t - 1 into t - 2 (Delta(t) against Delta(1/t))
+    from fpgroups import tietze
+    t = __import__("sympy").Symbol("t")
+    P = fg.Presentation.parse("<a, b | b^-1 a b a^-2>")
+    Q, _ = tietze.relabel(P, [1, 2], [1, -1])
+    assert fg.alexander_polynomial(P) == fg.alexander_polynomial(Q) == t - 2
+    assert fg.alexander_polynomial(fg.examples.get("trefoil").presentation) == t**2 - t + 1

@@ -194,7 +194,7 @@ def test_string_rejected_with_hint():
 
 
 def test_numpy_input():
-    np = pytest.importorskip("numpy")
+    import numpy as np
     assert Word(np.array([1, 2, -2, 3])) == Word([1, 3])
 
 
@@ -212,7 +212,7 @@ def test_long_words_no_recursion():
 
 @given(letters(2))
 def test_agrees_with_sympy(seq):
-    sympy_fg = pytest.importorskip("sympy.combinatorics.free_groups")
+    import sympy.combinatorics.free_groups as sympy_fg
     F, a, b = sympy_fg.free_group("a b")
     gens = {1: a, 2: b}
     e = F.identity
