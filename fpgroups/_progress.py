@@ -21,10 +21,10 @@ import time
 from contextlib import contextmanager
 from typing import Iterator, Optional
 
-__all__ = ["progress_bar", "budget_bar", "stderr_is_terminal"]
+__all__ = ["progress_bar", "budget_bar", "stderr_is_terminal", "completion_progress"]
 
 
-def progress_bar(total: Optional[int], desc: str, enabled: Optional[bool] = None,
+def progress_bar(total: Optional[float], desc: str, enabled: Optional[bool] = None,
                  unit: str = " tasks"):
     """A tqdm bar on stderr, or a silent stand-in with the same ``update``/``close``.
 
@@ -90,3 +90,34 @@ class _NoBar:
 
     def close(self) -> None:
         pass
+
+
+def completion_progress(progress):
+    """The progress callback of a Knuth-Bendix run: ``progress`` itself when callable,
+    None when False, else a tqdm bar (rules processed, pending pairs) when stderr is a
+    terminal and tqdm is installed."""
+    if progress is False:
+        return None
+    if callable(progress):
+        return progress
+    if not stderr_is_terminal():
+        return None
+    try:
+        from tqdm import tqdm  # optional extra
+    except (ImportError, AttributeError, ValueError):
+        return None
+
+    class _Bar:
+        def __init__(self):
+            self.bar = None
+
+        def __call__(self, kb):
+            if self.bar is None:
+                self.bar = tqdm(desc="knuth-bendix", unit=" rules processed", leave=False)
+            self.bar.set_postfix(rules=len(kb.rules), pending=len(kb._heap))
+            self.bar.update(1)
+
+        def close(self):
+            if self.bar is not None:
+                self.bar.close()
+    return _Bar()

@@ -38,7 +38,7 @@ from __future__ import annotations
 import re
 import warnings
 from collections import OrderedDict
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from typing import Any
 
 from .dehn import DehnSolver, check_dehn
@@ -198,7 +198,7 @@ def _knuth_bendix_method(P: Presentation, budget: float = 2.0, processes: int = 
     generator added by a Tietze move, all side by side; the first confluent system wins."""
     simple = _simplified(P) if simplify else None
     isos: dict[int, Any] = {}
-    streams = []
+    streams: list[Iterator[tuple[Presentation, Any]]] = []
     base = P
     if simple is not None and simple[0] != P:
         base, iso = simple

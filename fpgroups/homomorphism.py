@@ -96,6 +96,10 @@ class Homomorphism:
 
     __slots__ = ("source", "target", "images")
 
+    source: Presentation
+    target: Presentation
+    images: tuple[Word, ...]
+
     def __init__(self, source: Presentation, target: Presentation,
                  images: Sequence[WordInput] | Mapping[str, WordInput]):
         if not isinstance(source, Presentation) or not isinstance(target, Presentation):
@@ -326,6 +330,13 @@ class Isomorphism:
     """
 
     __slots__ = ("forward", "backward", "description", "_proofs", "_steps", "_pending")
+
+    forward: Homomorphism
+    backward: Homomorphism
+    description: str
+    _proofs: tuple | None
+    _steps: tuple[Isomorphism, ...]
+    _pending: tuple[Isomorphism, Isomorphism] | None
 
     def __init__(self, forward: Homomorphism, backward: Homomorphism,
                  proofs: tuple | None = None, description: str = "",

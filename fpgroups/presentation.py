@@ -61,6 +61,11 @@ class Presentation:
 
     __slots__ = ("_generators", "_relators", "_name", "_cache")
 
+    _generators: tuple[str, ...]
+    _relators: tuple[Word, ...]
+    _name: str | None
+    _cache: dict
+
     def __init__(self, generators: Sequence[str], relators: Sequence[WordInput] = (),
                  name: str | None = None):
         if isinstance(generators, str):

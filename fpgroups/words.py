@@ -128,6 +128,9 @@ class Word:
 
     __slots__ = ("_letters", "_hash")
 
+    _letters: tuple[int, ...]
+    _hash: int
+
     def __init__(self, letters: WordLike = ()):
         if isinstance(letters, Word):
             reduced = letters._letters

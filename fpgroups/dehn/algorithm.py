@@ -303,7 +303,7 @@ class _Automaton:
         fail = [0] * len(goto)
         out = list(terminal)
         delta: list[dict[int, int]] = [dict() for _ in goto]
-        queue = deque()
+        queue: deque[int] = deque()
         for x in alphabet:
             nxt = goto[0].get(x)
             if nxt is None:

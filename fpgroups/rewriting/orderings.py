@@ -71,8 +71,8 @@ def index_letter(k: int) -> int:
     return k // 2 + 1 if k % 2 == 0 else -(k // 2 + 1)
 
 
-_ENCODE = {}
-_DECODE = {}
+_ENCODE: dict[int, str] = {}
+_DECODE: dict[str, int] = {}
 
 
 def encode(word: Word | Sequence[int]) -> str:

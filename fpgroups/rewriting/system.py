@@ -30,7 +30,6 @@ True
 from __future__ import annotations
 
 import math
-import sys
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from typing import Any
@@ -41,6 +40,7 @@ from ..proofs import conjugacy_proof
 from ..solvers.base import Solver
 from ..words import Word
 from ._automaton import _build_automaton
+from .._progress import completion_progress as _progress_reporter
 from .completion import KnuthBendix
 from .orderings import Ordering, as_ordering, encode, index_letter
 
@@ -444,9 +444,9 @@ class RewritingSystem:
         """The irreducible words of length <= ``max_length``, shortlex by internal letters."""
         goto, _, _, _ = self._get_automaton()
         m = self._m
-        layer = [(0, ())]
+        layer: list[tuple[int, tuple[int, ...]]] = [(0, ())]
         for length in range(max_length + 1):
-            nxt = []
+            nxt: list[tuple[int, tuple[int, ...]]] = []
             for s, letters in layer:
                 yield Word._from_reduced(letters)
                 if length < max_length:
@@ -479,34 +479,6 @@ def _runs(names: list[str]) -> list[str]:
         out.append(names[i] if j - i == 1 else f"{names[i]}^{j - i}")
         i = j
     return out
-
-
-def _progress_reporter(progress):
-    if progress is False:
-        return None
-    if callable(progress):
-        return progress
-    try:
-        if not sys.stderr.isatty():
-            return None
-        from tqdm import tqdm  # optional extra
-    except (ImportError, AttributeError, ValueError):
-        return None
-
-    class _Bar:
-        def __init__(self):
-            self.bar = None
-
-        def __call__(self, kb):
-            if self.bar is None:
-                self.bar = tqdm(desc="knuth-bendix", unit=" rules processed", leave=False)
-            self.bar.set_postfix(rules=len(kb.rules), pending=len(kb._heap))
-            self.bar.update(1)
-
-        def close(self):
-            if self.bar is not None:
-                self.bar.close()
-    return _Bar()
 
 
 class RewritingSolver(Solver):

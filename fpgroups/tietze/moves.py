@@ -331,7 +331,7 @@ def relabel(P: Presentation, order: Sequence[int] | None = None,
     rel_order = list(relator_order) if relator_order is not None else list(range(nr))
     if sorted(rel_order) != list(range(nr)):
         raise TietzeError(f"relator_order must be a permutation of 0..{nr - 1}")
-    fwd_images = [None] * n
+    fwd_images: list[Word] = [Word()] * n
     for j, (i, s) in enumerate(zip(order, signs)):
         fwd_images[i - 1] = Word._from_reduced(((j + 1) * s,))
     bwd_images = [Word._from_reduced((i * s,)) for i, s in zip(order, signs)]

@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 from ...interop.snappy import to_snappy
+from ...presentation import Presentation
 from .. import PRESENTATION_HELP, emit, load_presentation
 
 __all__ = ["NAME", "HELP", "EPILOG", "add_arguments", "run"]
@@ -25,8 +28,10 @@ def add_arguments(parser) -> None:
 def run(args) -> int:
 
     P = load_presentation(args.presentation)
-    out = {"text": str, "gap": lambda p: p.to_gap(), "kbmag": lambda p: p.to_kbmag(),
-           "snappy": to_snappy}[args.to](P)
+    writers: dict[str, Callable[[Presentation], str]] = {
+        "text": str, "gap": lambda p: p.to_gap(), "kbmag": lambda p: p.to_kbmag(),
+        "snappy": to_snappy}
+    out = writers[args.to](P)
     emit(args, {"format": args.to, "output": out, "generators": list(P.generators),
                 "relators": [P.format(r) for r in P.relators]}, out.rstrip("\n"))
     return 0
