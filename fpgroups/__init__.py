@@ -21,9 +21,11 @@ from importlib.metadata import version as _version
 # Grouped by layer, lowest first (docs/ARCHITECTURE.md); tests/test_layers.py keeps the order.
 # 0: errors
 from .errors import (BudgetExceededError, FPGroupsError, HomomorphismError,
-                     InvalidPresentationError, InvalidWordError, MissingExtraError,
-                     NotProvenError, ParseError, SolverError, TietzeError,
-                     UnknownGeneratorError, VerificationError)
+                     InvalidArgumentError, InvalidOrderingError, InvalidPresentationError,
+                     InvalidRuleError, InvalidWordError, MissingExtraError, NotProvenError,
+                     ParseError, SolverError, TietzeError, UnknownExampleError,
+                     UnknownGeneratorError, UnknownGroupError, UnreadableInputError,
+                     VerificationError)
 # 1: values
 from .words import Word, free_reduce
 from .presentation import Presentation
@@ -55,6 +57,8 @@ __all__ = [
     "FPGroupsError", "ParseError", "UnknownGeneratorError", "InvalidWordError",
     "InvalidPresentationError", "VerificationError", "TietzeError", "HomomorphismError",
     "SolverError", "NotProvenError", "BudgetExceededError", "MissingExtraError",
+    "InvalidArgumentError", "InvalidOrderingError", "InvalidRuleError", "UnknownGroupError",
+    "UnknownExampleError", "UnreadableInputError",
     # values
     "Word", "free_reduce", "Presentation", "Factor", "Consequence",
     # maps, interop, catalogue

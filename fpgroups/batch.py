@@ -34,7 +34,7 @@ from typing import Any, Callable, Iterable, Iterator, Optional, Sequence, TypeVa
 
 from ._progress import progress_bar
 from .dehn.check import check_dehn
-from .errors import FPGroupsError, MissingExtraError
+from .errors import InvalidArgumentError, MissingExtraError
 
 __all__ = ["run_batch", "check_dehn_many", "as_executor", "open_executor"]
 
@@ -78,7 +78,7 @@ def run_batch(function: Callable[[T], R], items: Iterable[T], *, executor: Any =
     """
     items = list(items)
     if processes is not None and (not isinstance(processes, int) or processes < 1):
-        raise FPGroupsError(f"processes must be a positive integer, got {processes!r}")
+        raise InvalidArgumentError(f"processes must be a positive integer, got {processes!r}")
     bar = progress_bar(len(items), desc, progress)
     try:
         if executor is None and (processes == 1 or len(items) <= 1):
@@ -165,7 +165,7 @@ def as_executor(executor: Any) -> Executor:
         return executor.get_executor(pure=False)
     if callable(getattr(executor, "submit", None)):
         return executor
-    raise FPGroupsError(f"executor must be a concurrent.futures.Executor or a "
+    raise InvalidArgumentError(f"executor must be a concurrent.futures.Executor or a "
                         f"dask.distributed.Client, got {type(executor).__name__}")
 
 

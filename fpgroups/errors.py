@@ -24,6 +24,12 @@ __all__ = [
     "InvalidPresentationError",
     "VerificationError",
     "TietzeError",
+    "InvalidArgumentError",
+    "InvalidOrderingError",
+    "InvalidRuleError",
+    "UnknownGroupError",
+    "UnknownExampleError",
+    "UnreadableInputError",
     "HomomorphismError",
     "SolverError",
     "NotProvenError",
@@ -103,6 +109,30 @@ class VerificationError(FPGroupsError):
     def __init__(self, message: str, check: str = ""):
         super().__init__(message)
         self.check = check
+
+
+class InvalidArgumentError(FPGroupsError, ValueError):
+    """An argument has a type or value the function cannot use (the message names it)."""
+
+
+class InvalidOrderingError(InvalidArgumentError):
+    """A reduction ordering was asked for that is not a total order of the letters."""
+
+
+class InvalidRuleError(InvalidArgumentError):
+    """A hand-made rewriting rule is not a pair of words in the presentation's letters."""
+
+
+class UnknownGroupError(InvalidArgumentError):
+    """A finite group was named or given that the function does not know how to build."""
+
+
+class UnknownExampleError(FPGroupsError, LookupError):
+    """No catalogue entry (:mod:`fpgroups.examples`) has this name."""
+
+
+class UnreadableInputError(InvalidArgumentError):
+    """An input file cannot be read (missing, unreadable, or not text)."""
 
 
 class TietzeError(FPGroupsError, ValueError):

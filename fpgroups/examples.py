@@ -20,7 +20,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from itertools import combinations
 
-from .errors import FPGroupsError
+from .errors import UnknownExampleError
 from .presentation import Presentation
 from .words import Word
 
@@ -272,4 +272,4 @@ def get(name: str) -> Example:
     try:
         return cat[name]
     except KeyError:
-        raise FPGroupsError(f"no example named {name!r}; known: {', '.join(cat)}") from None
+        raise UnknownExampleError(f"no example named {name!r}; known: {', '.join(cat)}") from None

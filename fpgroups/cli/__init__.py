@@ -17,7 +17,7 @@ import pkgutil
 import sys
 
 from .. import examples
-from ..errors import FPGroupsError
+from ..errors import FPGroupsError, UnreadableInputError
 from ..interop.snappy import from_snappy
 from ..presentation import Presentation
 from . import commands
@@ -87,7 +87,7 @@ def load_presentation(text: str):
             with open(text[1:]) as fh:
                 text = fh.read().strip()
         except OSError as e:
-            raise FPGroupsError(f"cannot read {text[1:]!r}: {e.strerror}") from None
+            raise UnreadableInputError(f"cannot read {text[1:]!r}: {e.strerror}") from None
     if text.startswith("<"):
         return Presentation.parse(text)
     if "generators:" in text.lower():

@@ -16,7 +16,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from itertools import combinations
 
-from ..errors import FPGroupsError, InvalidPresentationError
+from ..errors import InvalidArgumentError, InvalidPresentationError
 from ..presentation import Presentation
 from ..tietze.simplification import simplify as _simplify
 from .abelian import _require_presentation, relation_matrix
@@ -117,7 +117,7 @@ def alexander_polynomial(P: Presentation, meridians: Sequence[int] | None = None
         basis = _integer_kernel(relation_matrix(P), n)
         mu = len(basis)
         if mu != 1 and not multivariable:
-            raise FPGroupsError(
+            raise InvalidArgumentError(
                 f"the abelianization has free rank {mu}, not 1: pass meridians=[...] "
                 "(component of each generator) or multivariable=True")
         images = [[v[i] for v in basis] for i in range(n)]

@@ -12,7 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from itertools import permutations
 
-from ..errors import FPGroupsError
+from ..errors import UnknownGroupError
 from ..presentation import Presentation
 from ..tietze.simplification import simplify as _simplify
 from .abelian import _require_presentation
@@ -41,24 +41,24 @@ def permutation_group(G) -> list[tuple[int, ...]]:
     if isinstance(G, str):
         kind, deg = G[:1].upper(), G[1:]
         if kind not in "SA" or not deg.isdigit():
-            raise FPGroupsError(f"unknown group {G!r}: use 'S<n>', 'A<n>' or permutations")
+            raise UnknownGroupError(f"unknown group {G!r}: use 'S<n>', 'A<n>' or permutations")
         if not 1 <= int(deg) <= MAX_NAMED_DEGREE:
-            raise FPGroupsError(f"group {G!r} is out of range: degrees 1..{MAX_NAMED_DEGREE} "
+            raise UnknownGroupError(f"group {G!r} is out of range: degrees 1..{MAX_NAMED_DEGREE} "
                                 "are supported (every element is enumerated)")
         elems = list(permutations(range(int(deg))))
         return elems if kind == "S" else [p for p in elems if _even(p)]
     try:
         gens = [tuple(p) for p in G]
     except TypeError:
-        raise FPGroupsError(f"unknown group {G!r}: use 'S<n>', 'A<n>' or a sequence of "
+        raise UnknownGroupError(f"unknown group {G!r}: use 'S<n>', 'A<n>' or a sequence of "
                             "permutations (tuples of images of 0..d-1)") from None
     if not gens:
-        raise FPGroupsError("give at least one permutation")
+        raise UnknownGroupError("give at least one permutation")
     degree = len(gens[0])
     for p in gens:
         if len(p) != degree or sorted(p) != list(range(degree)) or \
                 any(isinstance(x, bool) or not isinstance(x, int) for x in p):
-            raise FPGroupsError(f"{p!r} is not a permutation of 0..{degree - 1} (every "
+            raise UnknownGroupError(f"{p!r} is not a permutation of 0..{degree - 1} (every "
                                 "generator must be a tuple of images of 0..d-1, same d)")
     return sorted(_closure(gens, degree))
 

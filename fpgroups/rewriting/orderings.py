@@ -41,7 +41,7 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from typing import Any
 
-from ..errors import FPGroupsError, UnknownGeneratorError
+from ..errors import InvalidOrderingError, UnknownGeneratorError
 from ..words import Word
 
 __all__ = ["Ordering", "ShortLex", "Wreath", "CustomOrdering", "as_ordering",
@@ -121,7 +121,7 @@ def _parse_letters(order: Sequence[str | int], generators: Sequence[str]) -> lis
     for tok in order:
         if isinstance(tok, int) and not isinstance(tok, bool):
             if not 1 <= abs(tok) <= len(generators):
-                raise FPGroupsError(f"letter {tok} is out of range 1..{len(generators)}")
+                raise InvalidOrderingError(f"letter {tok} is out of range 1..{len(generators)}")
             out.append(letter_index(tok))
             continue
         name = str(tok)
@@ -141,7 +141,7 @@ def _complete_letter_order(letters: list[int], n: int) -> list[int]:
     """Add missing inverses right after their generator, then missing generators."""
     seen = set(letters)
     if len(seen) != len(letters):
-        raise FPGroupsError("a letter appears twice in the ordering")
+        raise InvalidOrderingError("a letter appears twice in the ordering")
     out = []
     for k in letters:
         out.append(k)
@@ -197,7 +197,7 @@ class ShortLex(Ordering):
     def __init__(self, n_generators: int, letter_order: Sequence[int]):
         order = list(letter_order)
         if sorted(order) != list(range(2 * n_generators)):
-            raise FPGroupsError(f"a letter order must list each of the {2 * n_generators} "
+            raise InvalidOrderingError(f"a letter order must list each of the {2 * n_generators} "
                                 f"letters once, got {order}")
         self.n_generators = n_generators
         self.letter_order = tuple(order)
@@ -259,7 +259,7 @@ class Wreath(Ordering):
                  letter_order: Sequence[int] | None = None):
         levels = list(levels)
         if len(levels) != 2 * n_generators:
-            raise FPGroupsError(f"need a level for each of the {2 * n_generators} letters")
+            raise InvalidOrderingError(f"need a level for each of the {2 * n_generators} letters")
         self.n_generators = n_generators
         self.levels = tuple(levels)
         self.shortlex = ShortLex(n_generators, letter_order if letter_order is not None
@@ -293,7 +293,7 @@ class Wreath(Ordering):
         order = list(order) if order is not None else list(generators)
         idx = _parse_letters(order, generators)
         if sorted(i // 2 for i in idx) != list(range(len(generators))):
-            raise FPGroupsError("a recursive ordering lists every generator exactly once")
+            raise InvalidOrderingError("a recursive ordering lists every generator exactly once")
         return cls.from_levels(generators, {generators[k // 2]: r + 1
                                             for r, k in enumerate(idx)})
 
@@ -386,7 +386,7 @@ def as_ordering(ordering: Any, generators: Sequence[str]) -> Ordering:
     n = len(generators)
     if isinstance(ordering, Ordering):
         if ordering.n_generators != n:
-            raise FPGroupsError(f"the ordering is for {ordering.n_generators} generators, "
+            raise InvalidOrderingError(f"the ordering is for {ordering.n_generators} generators, "
                                 f"the presentation has {n}")
         return ordering
     if ordering is None or ordering == "shortlex":
@@ -394,11 +394,11 @@ def as_ordering(ordering: Any, generators: Sequence[str]) -> Ordering:
     if ordering in ("recursive", "wreath"):
         return Wreath.recursive(generators)
     if isinstance(ordering, str):
-        raise FPGroupsError(f"unknown ordering {ordering!r}: use 'shortlex', 'recursive', "
+        raise InvalidOrderingError(f"unknown ordering {ordering!r}: use 'shortlex', 'recursive', "
                             "'wreath', a list of letters or an Ordering object")
     try:
         letters = list(ordering)
     except TypeError:
-        raise FPGroupsError(f"unknown ordering {ordering!r}: use 'shortlex', 'recursive', "
+        raise InvalidOrderingError(f"unknown ordering {ordering!r}: use 'shortlex', 'recursive', "
                             "'wreath', a list of letters or an Ordering object") from None
     return ShortLex.from_order(generators, letters)

@@ -34,7 +34,7 @@ from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from typing import Any
 
-from ..errors import FPGroupsError, NotProvenError, SolverError
+from ..errors import (FPGroupsError, InvalidArgumentError, InvalidRuleError, NotProvenError, SolverError)
 from ..presentation import Presentation, WordInput
 from ..proofs import conjugacy_proof
 from ..solvers.base import Solver
@@ -177,7 +177,7 @@ class RewritingSystem:
                  elapsed: float = 0.0, stats: dict | None = None, *,
                  _derived: bool = False):
         if not isinstance(presentation, Presentation):
-            raise FPGroupsError("a RewritingSystem needs an fpgroups.Presentation")
+            raise InvalidArgumentError("a RewritingSystem needs an fpgroups.Presentation")
         n = presentation.n_generators
         table: dict[str, str] = {chr(k) + chr(k ^ 1): "" for k in range(2 * n)}
         checked_rules = []
@@ -186,18 +186,18 @@ class RewritingSystem:
                 lhs, rhs = rule
                 lhs, rhs = tuple(lhs), tuple(rhs)
             except (TypeError, ValueError):
-                raise FPGroupsError(f"a rule must be a pair (left, right) of letter "
+                raise InvalidRuleError(f"a rule must be a pair (left, right) of letter "
                                     f"sequences, got {rule!r}") from None
             checked_rules.append((lhs, rhs))
         for lhs, rhs in checked_rules:
             for side in (lhs, rhs):
                 for x in side:
                     if not isinstance(x, int) or x == 0 or abs(x) > n:
-                        raise FPGroupsError(f"rule letter {x!r} is not a letter of {n} "
+                        raise InvalidRuleError(f"rule letter {x!r} is not a letter of {n} "
                                             "generators")
             ls = "".join(chr(2 * x - 2 if x > 0 else -2 * x - 1) for x in lhs)
             if not ls:
-                raise FPGroupsError("a rule has an empty left side")
+                raise InvalidRuleError("a rule has an empty left side")
             table[ls] = "".join(chr(2 * x - 2 if x > 0 else -2 * x - 1) for x in rhs)
         self._init(presentation, table, ordering, stopped_by, elapsed, stats or {})
         # a caller's confluent=True is re-checked; only False (a stopped run) is taken as is

@@ -46,12 +46,23 @@ def _bad_input_calls():
                                        fg.InvalidPresentationError),
         "count non-presentation": (lambda: fg.count_homomorphisms(5, "S3"),
                                    fg.InvalidPresentationError),
-        "count S99": (lambda: fg.count_homomorphisms(P, "S99"), fg.FPGroupsError),
-        "count group int": (lambda: fg.count_homomorphisms(P, 5), fg.FPGroupsError),
+        "count S99": (lambda: fg.count_homomorphisms(P, "S99"), fg.UnknownGroupError),
+        "count group int": (lambda: fg.count_homomorphisms(P, 5), fg.UnknownGroupError),
         "count non-permutation": (lambda: fg.count_homomorphisms(Q, [(0, 0, 1)]),
-                                  fg.FPGroupsError),
+                                  fg.UnknownGroupError),
         "count mixed degrees": (lambda: fg.count_homomorphisms(Q, [(1, 0), (0, 2, 1)]),
-                                fg.FPGroupsError),
+                                fg.UnknownGroupError),
+        "alexander rank 2 without meridians": (
+            lambda: fg.alexander_polynomial(fg.Presentation.parse("<a, b>")),
+            fg.InvalidArgumentError),
+        "unknown example": (lambda: fg.examples.get("no such group"), fg.UnknownExampleError),
+        "rule not a pair": (lambda: fg.RewritingSystem(Q, [((1,),)]), fg.InvalidRuleError),
+        "rule letter out of range": (lambda: fg.RewritingSystem(Q, [((7,), ())]),
+                                     fg.InvalidRuleError),
+        "rule empty left side": (lambda: fg.RewritingSystem(Q, [((), (1,))]),
+                                 fg.InvalidRuleError),
+        "ordering unknown": (lambda: fg.knuth_bendix(P, ordering="nonsense"),
+                             fg.InvalidOrderingError),
         "recognize text": (lambda: fg.recognize("<a>"), fg.InvalidPresentationError),
         "word_problem budget text": (lambda: fg.word_problem(P, budget="x"), fg.SolverError),
         "word_problem budget negative": (lambda: fg.word_problem(P, budget=-1),
@@ -59,7 +70,7 @@ def _bad_input_calls():
         "check_dehn max_length text": (lambda: fg.check_dehn(P, max_length="5"),
                                        fg.SolverError),
         "knuth_bendix ordering int": (lambda: fg.knuth_bendix(P, ordering=5),
-                                      fg.FPGroupsError),
+                                      fg.InvalidOrderingError),
         "knuth_bendix max_rules text": (lambda: fg.knuth_bendix(P, max_rules="x"),
                                         fg.FPGroupsError),
         "knuth_bendix max_seconds text": (lambda: fg.knuth_bendix(P, max_seconds="x"),
@@ -72,3 +83,18 @@ def test_bad_input_raises_a_typed_error(case):
     call, error = _bad_input_calls()[case]
     with pytest.raises(error):
         call()
+
+
+def test_every_leaf_is_an_fpgroups_error_and_a_builtin_kind():
+    """Callers can catch the root, or the builtin kind their code already handles."""
+    for leaf, kind in [(fg.InvalidArgumentError, ValueError), (fg.InvalidOrderingError, ValueError),
+                       (fg.InvalidRuleError, ValueError), (fg.UnknownGroupError, ValueError),
+                       (fg.UnknownExampleError, LookupError),
+                       (fg.UnreadableInputError, ValueError)]:
+        assert issubclass(leaf, fg.FPGroupsError) and issubclass(leaf, kind)
+
+
+def test_cli_reads_a_missing_file_as_a_typed_error():
+    from fpgroups.cli import load_presentation
+    with pytest.raises(fg.UnreadableInputError, match="cannot read"):
+        load_presentation("@/no/such/file.txt")

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from ... import examples
 from ...batch import check_dehn_many, open_executor
-from ...errors import FPGroupsError
+from ...errors import InvalidArgumentError
 from .. import PRESENTATION_HELP, emit, load_presentation
 
 __all__ = ["NAME", "HELP", "EPILOG", "add_arguments", "run"]
@@ -40,7 +40,7 @@ def run(args) -> int:
 
     names = list(args.presentations) + (examples.names() if args.all else [])
     if not names:
-        raise FPGroupsError("give presentations or catalogue names, or --all")
+        raise InvalidArgumentError("give presentations or catalogue names, or --all")
     Ps = [load_presentation(n) for n in names]
     with open_executor(args.processes, args.dask_workers, args.scheduler) as executor:
         t0 = time.perf_counter()

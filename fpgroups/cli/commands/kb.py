@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from ..._progress import budget_bar
-from ...errors import FPGroupsError
+from ...errors import InvalidArgumentError
 from ...examples import get
 from ...rewriting.ordering_search import search_orderings
 from ...rewriting.system import knuth_bendix
@@ -36,7 +36,7 @@ def run(args) -> int:
     elif args.presentation:
         P = load_presentation(args.presentation)
     else:
-        raise FPGroupsError("give a presentation or --example NAME")
+        raise InvalidArgumentError("give a presentation or --example NAME")
     if args.ordering == "search":
         with budget_bar(args.budget, "ordering search"):  # shown on terminals only
             found = search_orderings(P, budget=args.budget, processes=args.processes)
