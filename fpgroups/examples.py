@@ -31,7 +31,7 @@ __all__ = [
     "ROBOTS3", "ROBOTS3_ABBREVIATED",
 ]
 
-#: The paper's N=3 coordination-space presentation as DESIGN.md gives it (section 4.1),
+#: The paper's N=3 coordination-space presentation as docs/ARCHITECTURE.md reads it (section 4.1),
 #: generators a = u_{1,2}, b = u_{1,3/+}, c = u_{1,3/-}, d = u_{2,3}.
 ROBOTS3 = "<a, b, c, d | a c d a^-1 b^-1 d^-1, a c a^-1 b^-1, c d b^-1 d^-1>"
 #: The same relators with b as the paper's abbreviation writes it (b instead of b^-1).
@@ -152,7 +152,7 @@ def pure_braid_group(n: int) -> Presentation:
 def surface_group(genus: int) -> Presentation:
     """The closed orientable surface group ``<a1, b1, ... | [a1, b1] ... [ag, bg]>``.
 
-    For genus <= 13 the generators are a, b, c, d, ... as in ``shared/data/groups.json``.
+    For genus <= 13 the generators are a, b, c, d, ... as in ``tests/data/groups.json``.
     """
     names = [chr(ord("a") + k) for k in range(2 * genus)] if genus <= 13 else \
         [f"{x}{k}" for k in range(1, genus + 1) for x in "ab"]
@@ -188,9 +188,9 @@ def _build() -> dict[str, Example]:
          _facts(ab=(0, 0), hyperbolic=False, iso="Z^2")),
         ("Z3", free_abelian_group(3), "free abelian group",
          _facts(ab=(0, 0, 0), hyperbolic=False, iso="Z^3")),
-        ("ZxF2", P("<a, p, q | [a, p], [a, q]>"), "DESIGN.md: the standard form of P3",
+        ("ZxF2", P("<a, p, q | [a, p], [a, q]>"), "the standard form of P3 (docs/ARCHITECTURE.md)",
          _facts(ab=(0, 0, 0), hyperbolic=False, iso="Z x F2")),
-        ("robots3", P(ROBOTS3), "Bhattacharya & Ghrist section 4.1, N=3 (DESIGN.md's reading)",
+        ("robots3", P(ROBOTS3), "Bhattacharya & Ghrist section 4.1, N=3 (the reading in docs/ARCHITECTURE.md)",
          _facts(ab=(0, 0, 0), hyperbolic=False, iso="Z x F2")),
         ("robots3_abbreviated", P(ROBOTS3_ABBREVIATED),
          "Bhattacharya & Ghrist section 4.1, abbreviated relators (b for u_{1,3/+})",

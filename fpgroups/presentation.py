@@ -339,7 +339,7 @@ class Presentation:
 
     @classmethod
     def from_dict(cls, data: dict) -> "Presentation":
-        """Inverse of :meth:`to_dict` (also reads the entries of ``shared/data/groups.json``)."""
+        """Inverse of :meth:`to_dict` (also reads the entries of ``tests/data/groups.json``)."""
         try:
             gens, rels = data["generators"], data.get("relators", [])
         except (KeyError, TypeError):

@@ -54,7 +54,7 @@ __all__ = ["DehnSolver", "DehnReduction", "Replacement", "dehn_method", "TREFOIL
 #: sides before the crossing and L(i+1) | O after it, so its Wirtinger generator gives
 #: C Li^-1 = L(i+1) O^-1, the relator ``C Li^-1 O L(i+1)^-1`` with O deleted. Eliminating
 #: C and L3 leaves L1 L2 L1 = L2 L1 L2: the trefoil group (= B3); the tests check it also
-#: by counting homomorphisms to S3 (12) and S4 (96) against ``shared/data/knots``.
+#: by counting homomorphisms to S3 (12) and S4 (96) against ``tests/data/knots``.
 TREFOIL_DEHN = "<C, L1, L2, L3 | C L1^-1 L2^-1, C L2^-1 L3^-1, C L3^-1 L1^-1>"
 
 

@@ -8,7 +8,7 @@ with concatenation (``u < v`` implies ``x u y < x v y``), with the empty word le
 
 - :class:`ShortLex`: shorter first, then lexicographic by a letter order. The default
   letter order puts each generator next to its inverse (``a A b B ...``), the order under
-  which Z x F2 completes with 14 rules (DESIGN.md).
+  which Z x F2 completes with 14 rules (docs/ARCHITECTURE.md).
 - :class:`Wreath`: the wreath-product ordering of generator *levels* (Sims, *Computation
   with finitely presented groups*, section 2.1): compare the subsequences of highest-level
   letters by shortlex; if they agree, compare the pieces between them, left to right, by

@@ -1,4 +1,4 @@
-"""The reference data the tests use, kept in the repository (copied from ``shared/data``).
+"""The reference data the tests use, kept in the repository (copied from ``tests/data``).
 
 ``groups.json`` and ``finite_groups.json``: presentations with facts from GAP's published
 values; ``knots/``: polygonal knots and links with their invariants. See ``README.md``

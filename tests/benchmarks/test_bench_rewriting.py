@@ -1,4 +1,4 @@
-"""Benchmarks: the ordering search on shared/data/groups.json against libsemigroups' shortlex
+"""Benchmarks: the ordering search on tests/data/groups.json against libsemigroups' shortlex
 Knuth-Bendix in the same run, and normal forms of long words.
 
 Run by hand with::

@@ -1,6 +1,6 @@
 """Benchmark: ``fg.simplify`` against sympy's ``simplify_presentation`` (and GAP's
 ``SimplifiedFpGroup`` when the ``gap`` executable is installed) on every catalogue entry
-and every entry of ``shared/data/groups.json``, in the same run.
+and every entry of ``tests/data/groups.json``, in the same run.
 
 For each entry the table gives generator count / total relator length of the input, of
 our result, of sympy's (``change_gens=True``, its strongest setting) and of GAP's. The

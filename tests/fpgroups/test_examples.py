@@ -1,4 +1,4 @@
-"""The catalogue: every entry parses, matches shared/data/groups.json, and its facts hold."""
+"""The catalogue: every entry parses, matches tests/data/groups.json, and its facts hold."""
 
 from __future__ import annotations
 

@@ -1,6 +1,6 @@
 """Invariants: abelian invariants against groups.json (GAP) and the catalogue, the Smith
 normal form against sympy, Alexander polynomials and homomorphism counts against
-``shared/data/knots/invariants.json``, and invariance under Tietze moves."""
+``tests/data/knots/invariants.json``, and invariance under Tietze moves."""
 
 from __future__ import annotations
 
@@ -30,7 +30,7 @@ def two_bridge_knot(p: int, q: int) -> fg.Presentation:
     return fg.Presentation(["a", "b"], [a * w * b.inverse() * w.inverse()], name=f"b({p},{q})")
 
 
-#: presentations of the knot/link groups of shared/data/knots, built independently of topo
+#: presentations of the knot/link groups of tests/data/knots, built independently of topo
 KNOT_GROUPS = {
     "unknot": (fg.examples.free_group(1), None),
     "3_1": (fg.examples.get("trefoil").presentation, None),

@@ -81,7 +81,7 @@ def test_q8_is_handled_correctly():
     assert rws.equal("a^2", "b^2") and rws.equal("b^-1 a b", "a^-1")
 
 
-# -- the catalogue in shared/data: every 'yes' group completes ---------------------------------
+# -- the catalogue in tests/data: every 'yes' group completes ---------------------------------
 def test_every_known_complete_group_completes_within_2s():
     for g in _groups_json():
         if g["finite_complete_rewriting_system_known"] != "yes":
