@@ -119,7 +119,7 @@ class _WordParser:
 
     # -- grammar -------------------------------------------------------------------
     def relation(self) -> list[int]:
-        """product ['=' product]: u = v gives the relator u v^-1."""
+        """Product ['=' product]: u = v gives the relator u v^-1."""
         first = self.product()
         if self.t.peek()[1] != "=":
             return first

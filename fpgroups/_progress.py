@@ -19,12 +19,12 @@ import sys
 import threading
 import time
 from contextlib import contextmanager
-from typing import Iterator, Optional
+from collections.abc import Iterator
 
 __all__ = ["progress_bar", "budget_bar", "stderr_is_terminal", "completion_progress"]
 
 
-def progress_bar(total: Optional[float], desc: str, enabled: Optional[bool] = None,
+def progress_bar(total: float | None, desc: str, enabled: bool | None = None,
                  unit: str = " tasks"):
     """A tqdm bar on stderr, or a silent stand-in with the same ``update``/``close``.
 
@@ -44,7 +44,7 @@ def progress_bar(total: Optional[float], desc: str, enabled: Optional[bool] = No
 
 
 @contextmanager
-def budget_bar(seconds: float, desc: str, enabled: Optional[bool] = None) -> Iterator[None]:
+def budget_bar(seconds: float, desc: str, enabled: bool | None = None) -> Iterator[None]:
     """Show the seconds used out of ``seconds`` while the ``with`` body runs."""
     bar = progress_bar(round(float(seconds), 1), desc, enabled, unit="s")
     if isinstance(bar, _NoBar):
@@ -95,7 +95,8 @@ class _NoBar:
 def completion_progress(progress):
     """The progress callback of a Knuth-Bendix run: ``progress`` itself when callable,
     None when False, else a tqdm bar (rules processed, pending pairs) when stderr is a
-    terminal and tqdm is installed."""
+    terminal and tqdm is installed.
+    """
     if progress is False:
         return None
     if callable(progress):

@@ -30,7 +30,8 @@ from __future__ import annotations
 import os
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
 from contextlib import contextmanager
-from typing import Any, Callable, Iterable, Iterator, Optional, Sequence, TypeVar
+from typing import Any, TypeVar
+from collections.abc import Callable, Iterable, Iterator, Sequence
 
 from ._progress import progress_bar
 from .dehn.check import check_dehn
@@ -43,7 +44,7 @@ R = TypeVar("R")
 
 
 def run_batch(function: Callable[[T], R], items: Iterable[T], *, executor: Any = None,
-              processes: Optional[int] = None, progress: Optional[bool] = None,
+              processes: int | None = None, progress: bool | None = None,
               desc: str = "batch") -> list[R]:
     """Apply ``function`` to every item, in parallel; results in input order.
 
@@ -98,7 +99,7 @@ def run_batch(function: Callable[[T], R], items: Iterable[T], *, executor: Any =
 
 def check_dehn_many(presentations: Sequence, *, max_length: int = 12,
                     max_seconds: float = 5.0, executor: Any = None,
-                    processes: Optional[int] = None, progress: Optional[bool] = None) -> list:
+                    processes: int | None = None, progress: bool | None = None) -> list:
     """:func:`fpgroups.check_dehn` over many presentations (a completeness sweep).
 
     Each task searches up to ``max_length`` for ``max_seconds``; the verdicts carry their
@@ -119,8 +120,8 @@ def check_dehn_many(presentations: Sequence, *, max_length: int = 12,
 
 
 @contextmanager
-def open_executor(processes: Optional[int] = None, dask_workers: Optional[int] = None,
-                  scheduler: Optional[str] = None) -> Iterator[Any]:
+def open_executor(processes: int | None = None, dask_workers: int | None = None,
+                  scheduler: str | None = None) -> Iterator[Any]:
     """The executor a command line asks for, closed afterwards.
 
     ``scheduler`` (an address such as ``tcp://host:8786``) connects a Dask Client to a

@@ -195,7 +195,8 @@ def _direct_product_shape(name: str) -> tuple[int | None, int]:
 def _knuth_bendix_method(P: Presentation, budget: float = 2.0, processes: int = 1,
                          simplify: bool = True, **_) -> Solver | None:
     """One ordering search over the simplified presentation Q, P itself, and Q with a
-    generator added by a Tietze move, all side by side; the first confluent system wins."""
+    generator added by a Tietze move, all side by side; the first confluent system wins.
+    """
     simple = _simplified(P) if simplify else None
     isos: dict[int, Any] = {}
     streams: list[Iterator[tuple[Presentation, Any]]] = []

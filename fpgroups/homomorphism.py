@@ -158,7 +158,7 @@ class Homomorphism:
                     out.append(y)
         return Word._from_reduced(tuple(out))
 
-    def then(self, other: "Homomorphism") -> "Homomorphism":
+    def then(self, other: Homomorphism) -> Homomorphism:
         """The composite ``other o self`` (first this map, then ``other``).
 
         Raises
@@ -340,7 +340,7 @@ class Isomorphism:
 
     def __init__(self, forward: Homomorphism, backward: Homomorphism,
                  proofs: tuple | None = None, description: str = "",
-                 steps: tuple["Isomorphism", ...] = ()):
+                 steps: tuple[Isomorphism, ...] = ()):
         if not isinstance(forward, Homomorphism) or not isinstance(backward, Homomorphism):
             raise HomomorphismError(
                 f"an Isomorphism needs two Homomorphisms, got {type(forward).__name__} and "
@@ -389,7 +389,7 @@ class Isomorphism:
         return self.forward.target
 
     @property
-    def steps(self) -> tuple["Isomorphism", ...]:
+    def steps(self) -> tuple[Isomorphism, ...]:
         """The elementary moves this isomorphism is the composite of (itself if none)."""
         return self._steps or (self,)
 
@@ -401,7 +401,7 @@ class Isomorphism:
         """The image in P of a word of Q."""
         return self.backward(v)
 
-    def inverted(self) -> "Isomorphism":
+    def inverted(self) -> Isomorphism:
         """The inverse isomorphism ``Q -> P``."""
         p = self.proofs
         proofs = None if p is None else (p[1], p[0], p[3], p[2])
@@ -409,7 +409,7 @@ class Isomorphism:
         return Isomorphism(self.backward, self.forward, proofs,
                            f"inverse of {self.description}" if self.description else "", steps)
 
-    def then(self, other: "Isomorphism") -> "Isomorphism":
+    def then(self, other: Isomorphism) -> Isomorphism:
         """The composite: first this isomorphism, then ``other`` (proofs composed lazily)."""
         fwd = self.forward.then(other.forward)
         bwd = other.backward.then(self.backward)

@@ -102,7 +102,7 @@ class Presentation:
 
     # -- construction ---------------------------------------------------------------
     @classmethod
-    def parse(cls, text: str, name: str | None = None) -> "Presentation":
+    def parse(cls, text: str, name: str | None = None) -> Presentation:
         """Parse ``<a, b | r1, r2>`` (relators, relations ``u = v``, powers, commutators).
 
         Raises
@@ -119,7 +119,7 @@ class Presentation:
         return cls(gens, [Word._from_reduced(r) for r in rels], name=name)
 
     @classmethod
-    def free(cls, n: int, names: Sequence[str] | None = None) -> "Presentation":
+    def free(cls, n: int, names: Sequence[str] | None = None) -> Presentation:
         """The free group of rank ``n`` (generators ``x1..xn`` or ``a, b, ...`` when n <= 26).
 
         Examples
@@ -260,11 +260,11 @@ class Presentation:
     def __reduce__(self):
         return (Presentation, (self._generators, self._relators, self._name))
 
-    def with_relators(self, relators: Sequence[WordInput]) -> "Presentation":
+    def with_relators(self, relators: Sequence[WordInput]) -> Presentation:
         """Same generators, other relators."""
         return Presentation(self._generators, relators, name=self._name)
 
-    def renamed(self, names: Sequence[str]) -> "Presentation":
+    def renamed(self, names: Sequence[str]) -> Presentation:
         """Same relators, other generator names."""
         if len(names) != self.n_generators:
             raise InvalidPresentationError(
@@ -310,7 +310,7 @@ class Presentation:
         return to_gap(self)
 
     @classmethod
-    def from_gap(cls, text: str) -> "Presentation":
+    def from_gap(cls, text: str) -> Presentation:
         """Read GAP code as written by :meth:`to_gap` (``FreeGroup`` then ``F / [...]``)."""
         from .interop.gap import from_gap
         return from_gap(text)
@@ -326,7 +326,7 @@ class Presentation:
         return to_sympy(self)
 
     @classmethod
-    def from_sympy(cls, group) -> "Presentation":
+    def from_sympy(cls, group) -> Presentation:
         """From a sympy ``FpGroup`` or ``FreeGroup``."""
         from .interop.sympy import from_sympy
         return from_sympy(group)
@@ -338,7 +338,7 @@ class Presentation:
                 **({"name": self._name} if self._name else {})}
 
     @classmethod
-    def from_dict(cls, data: dict) -> "Presentation":
+    def from_dict(cls, data: dict) -> Presentation:
         """Inverse of :meth:`to_dict` (also reads the entries of ``tests/data/groups.json``)."""
         try:
             gens, rels = data["generators"], data.get("relators", [])

@@ -51,7 +51,7 @@ class Factor:
     exponent: int = 1
     conjugator: Word = Word()
 
-    def word(self, P: "Presentation") -> Word:
+    def word(self, P: Presentation) -> Word:
         """The factor as a word of the free group on ``P``'s generators."""
         if not 0 <= self.relator < len(P.relators):
             raise VerificationError(
@@ -76,18 +76,18 @@ class Consequence:
 
     factors: tuple[Factor, ...] = ()
 
-    def word(self, P: "Presentation") -> Word:
+    def word(self, P: Presentation) -> Word:
         """The product, freely reduced."""
         out = Word()
         for f in self.factors:
             out = out * f.word(P)
         return out
 
-    def proves(self, P: "Presentation", w: Word) -> bool:
+    def proves(self, P: Presentation, w: Word) -> bool:
         """True when the product equals ``w`` in the free group (so ``w`` is trivial in P)."""
         return self.word(P) == w
 
-    def check(self, P: "Presentation", w: Word) -> None:
+    def check(self, P: Presentation, w: Word) -> None:
         """Raise :class:`VerificationError` unless this proves ``w`` trivial in P."""
         got = self.word(P)
         if got != w:
@@ -95,15 +95,15 @@ class Consequence:
                 f"the product of {len(self.factors)} conjugates of relators is "
                 f"{P.format(got)!s}, not {P.format(w)!s}", check="consequence")
 
-    def __mul__(self, other: "Consequence") -> "Consequence":
+    def __mul__(self, other: Consequence) -> Consequence:
         return Consequence(self.factors + other.factors)
 
-    def inverse(self) -> "Consequence":
+    def inverse(self) -> Consequence:
         """A proof for the inverse word."""
         return Consequence(tuple(Factor(f.relator, -f.exponent, f.conjugator)
                                  for f in reversed(self.factors)))
 
-    def conjugate(self, g: Word) -> "Consequence":
+    def conjugate(self, g: Word) -> Consequence:
         """A proof for ``g^-1 w g``."""
         return Consequence(tuple(Factor(f.relator, f.exponent, f.conjugator * g)
                                  for f in self.factors))
@@ -182,7 +182,7 @@ def conjugacy_proof(P: Presentation, w: Word, indices: Sequence[int] | None = No
 
 
 def _rotation(d: tuple, c: tuple) -> int | None:
-    """k with ``c == d[k:] + d[:k]``, or None."""
+    """K with ``c == d[k:] + d[:k]``, or None."""
     n = len(d)
     if n != len(c):
         return None

@@ -142,7 +142,7 @@ class Word:
         object.__setattr__(self, "_hash", None)
 
     @classmethod
-    def _from_reduced(cls, letters: tuple) -> "Word":
+    def _from_reduced(cls, letters: tuple) -> Word:
         """Wrap a tuple already known to be freely reduced (no checks)."""
         w = object.__new__(cls)
         object.__setattr__(w, "_letters", letters)
@@ -150,7 +150,7 @@ class Word:
         return w
 
     @classmethod
-    def identity(cls) -> "Word":
+    def identity(cls) -> Word:
         """The empty word.
 
         Examples
@@ -161,7 +161,7 @@ class Word:
         return _EMPTY
 
     @classmethod
-    def generator(cls, i: int) -> "Word":
+    def generator(cls, i: int) -> Word:
         """The one-letter word ``i`` (negative for an inverse).
 
         Examples
@@ -172,7 +172,7 @@ class Word:
         return cls((i,))
 
     @classmethod
-    def product(cls, factors: Iterable[WordLike]) -> "Word":
+    def product(cls, factors: Iterable[WordLike]) -> Word:
         """The product of many words in one linear pass (one free reduction at the end).
 
         Multiplying ``k`` words one at a time copies the growing prefix each time; this
@@ -224,7 +224,7 @@ class Word:
     @overload
     def __getitem__(self, index: int) -> int: ...
     @overload
-    def __getitem__(self, index: slice) -> "Word": ...
+    def __getitem__(self, index: slice) -> Word: ...
 
     def __getitem__(self, index):
         if isinstance(index, slice):
@@ -269,7 +269,7 @@ class Word:
         return f"Word({list(self._letters)!r})"
 
     # -- group operations ----------------------------------------------------------
-    def __mul__(self, other: "Word") -> "Word":
+    def __mul__(self, other: Word) -> Word:
         if not isinstance(other, Word):
             return NotImplemented
         a, b = self._letters, other._letters
@@ -284,7 +284,7 @@ class Word:
             k += 1
         return Word._from_reduced(a[: la - k] + b[k:])
 
-    def inverse(self) -> "Word":
+    def inverse(self) -> Word:
         """The inverse word (reversed, letters negated).
 
         Examples
@@ -294,10 +294,10 @@ class Word:
         """
         return Word._from_reduced(tuple(-x for x in reversed(self._letters)))
 
-    def __invert__(self) -> "Word":
+    def __invert__(self) -> Word:
         return self.inverse()
 
-    def __pow__(self, n: int) -> "Word":
+    def __pow__(self, n: int) -> Word:
         if not isinstance(n, int) or isinstance(n, bool):
             return NotImplemented
         if n < 0:
@@ -311,7 +311,7 @@ class Word:
         body = core._letters * n
         return Word._from_reduced(conj._letters + body + conj.inverse()._letters)
 
-    def conjugate(self, g: "Word") -> "Word":
+    def conjugate(self, g: Word) -> Word:
         """The conjugate ``g^-1 w g`` (GAP's ``w^g``).
 
         Examples
@@ -321,7 +321,7 @@ class Word:
         """
         return g.inverse() * self * g
 
-    def commutator(self, other: "Word") -> "Word":
+    def commutator(self, other: Word) -> Word:
         """The commutator ``[w, v] = w^-1 v^-1 w v`` (GAP's ``Comm``).
 
         Examples
@@ -337,7 +337,7 @@ class Word:
         t = self._letters
         return len(t) < 2 or t[0] != -t[-1]
 
-    def cyclic_decomposition(self) -> tuple["Word", "Word"]:
+    def cyclic_decomposition(self) -> tuple[Word, Word]:
         """Split ``w = u c u^-1`` with ``c`` cyclically reduced.
 
         Returns
@@ -356,7 +356,7 @@ class Word:
             j -= 1
         return Word._from_reduced(t[:i]), Word._from_reduced(t[i: j + 1])
 
-    def cyclically_reduce(self) -> "Word":
+    def cyclically_reduce(self) -> Word:
         """The cyclically reduced core of the word (a conjugate of it).
 
         Examples
@@ -366,7 +366,7 @@ class Word:
         """
         return self.cyclic_decomposition()[1]
 
-    def cyclic_permutations(self) -> Iterator["Word"]:
+    def cyclic_permutations(self) -> Iterator[Word]:
         """The distinct cyclic permutations of the cyclically reduced core.
 
         Examples
@@ -384,7 +384,7 @@ class Word:
         if not t:
             yield _EMPTY
 
-    def cyclic_normal_form(self) -> "Word":
+    def cyclic_normal_form(self) -> Word:
         """Least cyclic permutation of the core of ``w`` or of ``w^-1`` (shortlex on ints).
 
         Two words have the same cyclic normal form iff their cores are cyclic

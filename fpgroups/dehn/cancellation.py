@@ -42,7 +42,7 @@ __all__ = ["small_cancellation", "SmallCancellation"]
 T_SEARCH_LIMIT = 12
 
 
-def small_cancellation(P: Presentation) -> "SmallCancellation":
+def small_cancellation(P: Presentation) -> SmallCancellation:
     """The small cancellation report of ``P``.
 
     Parameters
@@ -213,7 +213,7 @@ def _max_pieces(sym: tuple[Word, ...]) -> dict[Word, int]:
 
 
 def _least_piece_count(sym: tuple[Word, ...], max_piece: dict[Word, int]) -> int | None:
-    """min over r in R* of the fewest pieces whose concatenation is r (None: never)."""
+    """Min over r in R* of the fewest pieces whose concatenation is r (None: never)."""
     best: int | None = None
     for z in sym:
         t = z.letters

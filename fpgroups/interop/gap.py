@@ -41,7 +41,7 @@ def _gap_word(word: Word, var: str = "F") -> str:
     return "*".join(parts)
 
 
-def to_gap(P: "Presentation") -> str:
+def to_gap(P: Presentation) -> str:
     """GAP code defining the group as ``G``; generators keep their names in ``FreeGroup``.
 
     Relators refer to ``F.i`` so that no name can clash with a GAP variable or keyword.
@@ -72,7 +72,7 @@ def _split_top_level(text: str) -> list[str]:
     return [p.strip() for p in parts if p.strip()]
 
 
-def from_gap(text: str) -> "Presentation":
+def from_gap(text: str) -> Presentation:
     """Read ``F := FreeGroup("a", ...);; G := F / [ ... ];;`` (also ``FreeGroup(n)``,
     ``a := F.1;`` assignments, ``Comm(u, v)``, ``One(F)`` and ``u^v``).
 
@@ -81,7 +81,6 @@ def from_gap(text: str) -> "Presentation":
     ParseError
         When no ``FreeGroup`` or no ``F / [...]`` quotient is found, or a relator fails.
     """
-
     m = _FREE_RE.search(text)
     if m is None:
         raise ParseError("no 'F := FreeGroup(...)' found in the GAP text", text, 0, "")

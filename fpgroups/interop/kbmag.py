@@ -9,7 +9,7 @@ __all__ = ['to_kbmag']
 
 
 # -- KBMAG -------------------------------------------------------------------------------
-def _kbmag_names(P: "Presentation") -> tuple[list[str], list[str]]:
+def _kbmag_names(P: Presentation) -> tuple[list[str], list[str]]:
     taken = set()
     names = []
     for g in P.generators:
@@ -28,7 +28,7 @@ def _kbmag_names(P: "Presentation") -> tuple[list[str], list[str]]:
     return names, inverses
 
 
-def to_kbmag(P: "Presentation", ordering: str = "shortlex") -> str:
+def to_kbmag(P: Presentation, ordering: str = "shortlex") -> str:
     """KBMAG input for the group: each generator then its inverse, relators = IdWord.
 
     Generator names with ``+``/``-`` are written with ``p``/``m`` (KBMAG names are

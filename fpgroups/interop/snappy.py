@@ -31,7 +31,7 @@ True
 
 from __future__ import annotations
 
-from typing import Any, Union
+from typing import Any
 
 from ..errors import ParseError, UnknownGeneratorError
 from ..presentation import Presentation
@@ -40,7 +40,7 @@ from ..words import Word
 __all__ = ["from_snappy", "to_snappy", "snappy_word"]
 
 
-def from_snappy(group: Union[str, Any], name: str | None = None) -> Presentation:
+def from_snappy(group: str | Any, name: str | None = None) -> Presentation:
     """The presentation of SnapPy's ``fundamental_group()`` text (or object).
 
     Parameters

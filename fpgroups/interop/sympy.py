@@ -10,7 +10,7 @@ __all__ = ['to_sympy', 'from_sympy']
 
 
 # -- sympy -------------------------------------------------------------------------------
-def to_sympy(P: "Presentation"):
+def to_sympy(P: Presentation):
     """A sympy ``FpGroup`` on symbols named like the generators.
 
     Examples
@@ -36,9 +36,8 @@ def to_sympy(P: "Presentation"):
     return FpGroup(F, rels)
 
 
-def from_sympy(group) -> "Presentation":
+def from_sympy(group) -> Presentation:
     """From a sympy ``FpGroup`` or ``FreeGroup``; generator names are the symbol names."""
-
     free = getattr(group, "free_group", None)
     if free is None and hasattr(group, "symbols"):
         free, relators = group, []

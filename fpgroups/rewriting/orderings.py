@@ -208,12 +208,12 @@ class ShortLex(Ordering):
         self._trans = str.maketrans(self._table)
 
     @classmethod
-    def default(cls, n_generators: int) -> "ShortLex":
+    def default(cls, n_generators: int) -> ShortLex:
         """Each generator next to its inverse: ``a < A < b < B < ...``."""
         return cls(n_generators, range(2 * n_generators))
 
     @classmethod
-    def from_order(cls, generators: Sequence[str], order: Sequence[str | int]) -> "ShortLex":
+    def from_order(cls, generators: Sequence[str], order: Sequence[str | int]) -> ShortLex:
         """From letter names least first; a missing inverse follows its generator."""
         letters = _complete_letter_order(_parse_letters(order, generators), len(generators))
         return cls(len(generators), letters)
@@ -273,7 +273,7 @@ class Wreath(Ordering):
 
     @classmethod
     def from_levels(cls, generators: Sequence[str], levels: dict[str, int],
-                    order: Sequence[str | int] | None = None) -> "Wreath":
+                    order: Sequence[str | int] | None = None) -> Wreath:
         """Levels per generator name (its inverse shares it); missing names get level 1."""
         for g in levels:
             if g not in generators:
@@ -288,7 +288,7 @@ class Wreath(Ordering):
 
     @classmethod
     def recursive(cls, generators: Sequence[str], order: Sequence[str] | None = None
-                  ) -> "Wreath":
+                  ) -> Wreath:
         """Each generator on its own level, listed least first (inverse on the same level)."""
         order = list(order) if order is not None else list(generators)
         idx = _parse_letters(order, generators)
