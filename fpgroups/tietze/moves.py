@@ -29,7 +29,7 @@ from __future__ import annotations
 import operator
 from collections.abc import Sequence
 
-from ..errors import TietzeError
+from ..errors import TietzeError, VerificationError
 from ..homomorphism import Homomorphism, Isomorphism
 from ..presentation import Presentation, WordInput
 from ..proofs import Consequence, Factor, conjugacy_proof, lift_generator_proofs
@@ -281,7 +281,9 @@ def eliminate_generator(P: Presentation, generator: str | int, relator: int | No
     phi = Homomorphism(P, Q, fwd_images)
     psi = Homomorphism(Q, P, bwd_images)
     g_proof = conjugacy_proof(P, Word._from_reduced((-gi,)) * value, [relator])
-    assert g_proof is not None  # g^-1 value is a rotation of the relator's inverse
+    if g_proof is None:  # g^-1 value is a rotation of the relator's inverse: never happens
+        raise VerificationError(f"internal error: no proof that {P.format(value)} equals "
+                                f"{P.generators[gi - 1]}", check="eliminate_generator")
     src = tuple(g_proof if i == gi else _EMPTY for i in range(1, P.n_generators + 1))
 
     def round_trip(v):
