@@ -74,3 +74,56 @@ def test_sympy_free_group_input():
     assert Presentation.from_sympy(F) == Presentation.parse("<a, b>")
     with pytest.raises(fg.InvalidPresentationError):
         Presentation.from_sympy(42)
+
+
+# -- GAP code as people write it (issue 13): read it, or refuse; never drop a relator --------
+def test_gap_parse_relators():
+    P = Presentation.from_gap('F := FreeGroup("a", "b");; G := F / ParseRelators(F, "a^2, b^3");;')
+    assert P == Presentation.parse("<a, b | a^2, b^3>")
+    Q = Presentation.from_gap('F := FreeGroup("a", "b");; '
+                              'G := F / ParseRelators(GeneratorsOfGroup(F), "aab = ba, B^3");')
+    assert Q == Presentation.parse("<a, b | a a b = b a, b^-3>")
+
+
+def test_gap_left_normed_commutators_and_generator_lists():
+    text = """
+    F := FreeGroup("x", "y", "z");;
+    gens := GeneratorsOfGroup(F);; x := gens[1];; y := gens[2];; z := F.3;;
+    G := F / [ LeftNormedComm([x, y, z]), Comm(x, y)^2 ];;
+    """
+    P = Presentation.from_gap(text)
+    assert P == Presentation.parse("<x, y, z | [x, y, z], [x, y]^2>")
+    names = Presentation.from_gap('F := FreeGroup(2, "t");; rels := [ F.1^2 ];; G := F / rels;')
+    assert names == Presentation.parse("<t1, t2 | t1^2>")
+    auto = Presentation.from_gap('F := FreeGroup(["p", "q"]);; AssignGeneratorVariables(F);; '
+                                 'G := F / [ p*q*p^-1*q^-1 ];;')
+    assert auto == Presentation.parse("<p, q | p q p^-1 q^-1>")
+
+
+def test_gap_print_output_comments_and_continuations():
+    text = ('# a comment, with ; and [ inside\nF := FreeGroup("a", "b");;  # trailing comment\n'
+            'G := F / [ F.1^2, F.2\\\n^3, (F.1*F.\\\n2)^5 ];;\nSize(G);\n')
+    P = Presentation.from_gap(text)
+    assert P == Presentation.parse("<a, b | a^2, b^3, (a b)^5>")
+
+
+@pytest.mark.parametrize("text, match", [
+    ('F := FreeGroup("a");; G := F / Frobnicate(F);;', "expected a list of relators"),
+    ('F := FreeGroup("a");; G := F / [ F.1^2 ];; H := SomethingElse(G);;', "cannot read"),
+    ('F := FreeGroup("a");; rels := [ F.1^2 ];;', "no quotient"),
+    ('F := FreeGroup("a");; G := F / [ F.2 ];;', "has 1 generators"),
+    ('F := FreeGroup("a");; G := F / [ b^2 ];;', "b"),
+    ('F := FreeGroup("a");; G := F / ParseRelators(F, a^2);;', "quoted"),
+    ('F := FreeGroup(x);;', "FreeGroup arguments"),
+])
+def test_gap_refuses_what_it_does_not_understand(text, match):
+    with pytest.raises(ParseError, match=match):
+        Presentation.from_gap(text)
+
+
+def test_gap_reader_is_linear():
+    import time
+    rel = "*".join(["F.1", "F.2"] * 10_000)
+    t = time.perf_counter()
+    P = Presentation.from_gap(f'F := FreeGroup("a", "b");; G := F / [ {rel} ];;')
+    assert len(P.relators[0]) == 20_000 and time.perf_counter() - t < 2.0
