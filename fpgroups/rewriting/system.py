@@ -433,11 +433,17 @@ class RewritingSystem:
         Raises
         ------
         NotProvenError
-            If the system is not confluent (then irreducible words only bound the order).
+            If the system is not confluent (then irreducible words only bound the order),
+            or its rules are not known to hold in the presentation (then it may present a
+            proper quotient, whose order is not the group's).
         """
         if not self._confluent:
             raise NotProvenError("the rewriting system is not confluent, so counting "
                                  "irreducible words only bounds the order from above")
+        if not self._rules_hold:
+            raise NotProvenError("the rules are not shown to hold in the presentation (neither "
+                                 "derived by completion nor conjugates of relators): the "
+                                 "count would be the order of a quotient")
         return self.count_irreducible()
 
     def normal_forms(self, max_length: int) -> Iterator[Word]:

@@ -32,7 +32,8 @@ from __future__ import annotations
 from abc import ABC, abstractmethod
 from typing import Any
 
-from ..errors import SolverError
+from ..errors import SolverError, VerificationError
+from ..homomorphism import Isomorphism
 from ..presentation import Presentation, WordInput
 from ..words import Word
 
@@ -146,7 +147,8 @@ class IsomorphicSolver(Solver):
     generators, canonical when the inner solver is (equal elements of P have equal images
     in Q, so equal inner normal forms). ``is_identity`` asks the inner solver about
     ``iso(w)``, which is trivial exactly when ``w`` is (``iso`` is an isomorphism, proven
-    by the explicit Tietze proofs that ``iso.verify()`` checks).
+    by the explicit Tietze proofs that ``iso.verify()`` checks: the constructor runs that
+    check and refuses an isomorphism it cannot prove).
 
     Examples
     --------
@@ -160,9 +162,20 @@ class IsomorphicSolver(Solver):
 
     def __init__(self, presentation: Presentation, isomorphism, inner: Solver):
         super().__init__(presentation)
+        if not isinstance(isomorphism, Isomorphism) or not isinstance(inner, Solver):
+            raise SolverError(f"IsomorphicSolver needs an Isomorphism and a Solver, got "
+                              f"{type(isomorphism).__name__} and {type(inner).__name__}")
         if isomorphism.source != presentation or isomorphism.target != inner.presentation:
             raise SolverError("the isomorphism must go from the presentation to the inner "
                               "solver's presentation")
+        # the answers are only as good as the isomorphism: prove it here (explicit proofs,
+        # or the inner solver for words of its own presentation), or refuse
+        try:
+            isomorphism.verify(strict=True,
+                               solver=lambda R: inner if R == inner.presentation else None)
+        except VerificationError as e:
+            raise SolverError(f"the isomorphism is not proven, so it cannot carry the inner "
+                              f"solver's answers: {e}") from None
         self.isomorphism = isomorphism
         self.inner = inner
         self.canonical = inner.canonical

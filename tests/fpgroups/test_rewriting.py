@@ -368,3 +368,13 @@ def test_bad_rules_and_systems_raise_typed_errors():
         RewritingSystem(P, [((1,),)])
     with pytest.raises(fg.SolverError, match="RewritingSystem"):
         fg.RewritingSolver(5)
+
+
+def test_size_of_a_system_whose_rules_do_not_hold_is_refused():
+    # <a | a^6> with a^2 -> 1, a^-1 -> a: confluent, but the quotient Z/2 is not the group
+    P = fg.Presentation.parse("<a | a^6>")
+    rws = RewritingSystem(P, [((1, 1), ()), ((-1,), (1,))])
+    assert rws.confluent and not rws.rules_hold
+    with pytest.raises(NotProvenError, match="quotient"):
+        rws.size()
+    assert fg.knuth_bendix(P).size() == 6

@@ -243,3 +243,15 @@ def test_cached_hypothesis_solver_does_not_answer_calls_without_the_hypothesis(m
         plain = fg.word_problem(P, budget=0.1)
     assert plain is not s
     assert plain.complete is not True or "a claim nobody proved" not in str(plain.certificate)
+
+
+# -- objects that accept evidence check it (issue 13.7a) -------------------------------------
+def test_isomorphic_solver_refuses_an_isomorphism_it_cannot_prove():
+    P, Q = fg.Presentation.parse("<a | a^4>"), fg.Presentation.parse("<b | b^2>")
+    onto = fg.Isomorphism(fg.Homomorphism(P, Q, ["b"]), fg.Homomorphism(Q, P, ["a"]))
+    with pytest.raises(fg.SolverError, match="not proven"):
+        fg.IsomorphicSolver(P, onto, word_problem(Q))   # before: is_identity("a^2") was True
+    with pytest.raises(fg.SolverError, match="Isomorphism and a Solver"):
+        fg.IsomorphicSolver(P, "iso", word_problem(Q))
+    R, iso = fg.simplify(fg.Presentation.parse("<a, b, c | a b c^-1, [a, b]>"))
+    assert fg.IsomorphicSolver(iso.source, iso, word_problem(R)).equal("c", "b a") is True
