@@ -20,13 +20,14 @@ FORMATS = ("text", "gap", "kbmag", "snappy")
 
 
 def add_arguments(parser) -> None:
+    """Add the ``convert`` arguments (the presentation, ``--to``) to ``parser``."""
     parser.add_argument("presentation", help=PRESENTATION_HELP)
     parser.add_argument("--to", choices=FORMATS, default="text",
                         help="output format (default: text '<gens | relators>')")
 
 
 def run(args) -> int:
-
+    """Print the presentation in the format ``args.to``; return the exit status 0."""
     P = load_presentation(args.presentation)
     writers: dict[str, Callable[[Presentation], str]] = {
         "text": str, "gap": lambda p: p.to_gap(), "kbmag": lambda p: p.to_kbmag(),

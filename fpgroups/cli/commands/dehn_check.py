@@ -16,6 +16,7 @@ EPILOG = ('example: fpgroups dehn-check "<a, b | [a, b]>"\n'
 
 
 def add_arguments(parser) -> None:
+    """Add the ``dehn-check`` arguments (presentation, bounds, ``--hypothesis``) to ``parser``."""
     parser.add_argument("presentation", help=PRESENTATION_HELP)
     parser.add_argument("--max-length", type=int, default=12,
                         help="longest trivial word built by the diagram search (default 12)")
@@ -26,7 +27,7 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
-
+    """Check Dehn completeness of the presentation, print the result; return the exit status 0."""
     P = load_presentation(args.presentation)
     with budget_bar(args.max_seconds, "dehn counterexample search"):  # terminals only
         result = check_dehn(P, max_length=args.max_length, max_seconds=args.max_seconds,

@@ -19,6 +19,7 @@ EPILOG = ('example: fpgroups dehn-sweep robots3 surface2 Z2 "<x, y | x y x = y x
 
 
 def add_arguments(parser) -> None:
+    """Add the ``dehn-sweep`` arguments (presentations, bounds, where to run) to ``parser``."""
     parser.add_argument("presentations", nargs="*", help=PRESENTATION_HELP)
     parser.add_argument("--all", action="store_true", help="every catalogue group")
     parser.add_argument("--max-length", type=int, default=12,
@@ -35,8 +36,8 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
+    """Check Dehn completeness of each presentation (a verdict a line); return the exit status 0."""
     import time
-
 
     names = list(args.presentations) + (examples.names() if args.all else [])
     if not names:
@@ -51,9 +52,9 @@ def run(args) -> int:
     verdict = {True: "complete", False: "INCOMPLETE", None: "unknown"}
     width = max(len(n) for n in names)
     lines = [f"{n:<{width}}  {verdict[r.complete]:<10}  {r.reason}"
-             for n, r in zip(names, results)]
+             for n, r in zip(names, results, strict=True)]
     lines.append(f"{len(results)} presentations in {seconds:.2f} s")
     data = {"seconds": seconds,
-            "results": [{"name": n, **r.to_dict()} for n, r in zip(names, results)]}
+            "results": [{"name": n, **r.to_dict()} for n, r in zip(names, results, strict=True)]}
     emit(args, data, "\n".join(lines))
     return 0

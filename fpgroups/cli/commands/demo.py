@@ -12,13 +12,14 @@ EPILOG = 'example: fpgroups demo --presentation "<x, y | x y x = y x y>" --word 
 
 
 def add_arguments(parser) -> None:
+    """Add the ``demo`` arguments (``--presentation``, ``--word``) to ``parser``."""
     parser.add_argument("--presentation", default=ROBOTS3,
                         help="presentation text (default: the paper's N=3 robots presentation)")
     parser.add_argument("--word", default="a c^-1 d", help="a word to multiply and invert")
 
 
 def run(args) -> int:
-
+    """Print the tour of the presentation and the word; return the exit status 0."""
     P = Presentation.parse(args.presentation)
     w = P.word(args.word)
     sym = P.symmetrized_relators()

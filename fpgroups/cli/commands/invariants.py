@@ -16,16 +16,18 @@ EPILOG = 'example: fpgroups invariants "<x, y | x y x = y x y>" --groups S3,A5'
 
 
 def add_arguments(parser) -> None:
+    """Add the ``invariants`` arguments (presentation, groups, meridians) to ``parser``."""
     parser.add_argument("presentation", help=PRESENTATION_HELP)
     parser.add_argument("--groups", default="S3,S4,A5",
                         help="comma-separated permutation groups to count maps to ('' for none)")
     parser.add_argument("--meridians", default=None,
-                        help="component of each generator, e.g. 0,0,1 (links: Alexander polynomial)")
+                        help="component of each generator, e.g. 0,0,1 "
+                             "(links: Alexander polynomial)")
 
 
 def run(args) -> int:
+    """Print the abelian invariants, Alexander polynomial, map counts; return the exit status 0."""
     from dataclasses import asdict
-
 
     P = load_presentation(args.presentation)
     ab = abelian_invariants(P)

@@ -16,6 +16,7 @@ EPILOG = ('example: fpgroups kb "<a, b | a^4, a^2 = b^2, b^-1 a b a>" --word "a^
 
 
 def add_arguments(parser) -> None:
+    """Add the ``kb`` arguments (presentation or example, ordering, budget, words) to ``parser``."""
     parser.add_argument("presentation", nargs="?", help=PRESENTATION_HELP)
     parser.add_argument("--example", help="a catalogue name instead (fpgroups.examples)")
     parser.add_argument("--ordering", default="search",
@@ -30,7 +31,7 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
-
+    """Complete a rewriting system, print it and the normal forms; return the exit status 0."""
     if args.example:
         P = get(args.example).presentation
     elif args.presentation:
