@@ -108,7 +108,7 @@ class _WordParser:
         if name in self.index:
             return [self.index[name]]
         letters = []
-        for k, ch in enumerate(name):
+        for ch in name:
             if ch in self.index:
                 letters.append(self.index[ch])
             elif ch.isupper() and ch.lower() in self.index:

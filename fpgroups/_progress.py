@@ -93,9 +93,10 @@ class _NoBar:
 
 
 def completion_progress(progress):
-    """The progress callback of a Knuth-Bendix run: ``progress`` itself when callable,
-    None when False, else a tqdm bar (rules processed, pending pairs) when stderr is a
-    terminal and tqdm is installed.
+    """Return the progress callback of a Knuth-Bendix run.
+
+    That is ``progress`` itself when callable, None when False, else a tqdm bar (rules
+    processed, pending pairs) when stderr is a terminal and tqdm is installed.
     """
     if progress is False:
         return None

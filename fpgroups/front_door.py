@@ -18,8 +18,9 @@ The methods are tried in the order of :data:`METHODS` (a registry of named build
 Solvers proven complete are cached per presentation (and options), frozen: no caller can
 change a solver another caller will be handed. Importing this module registers
 :func:`word_problem` as the default decider of :meth:`fpgroups.Isomorphism.verify` and
-:meth:`fpgroups.Homomorphism.check_well_defined` (:func:`~fpgroups.homomorphism.set_default_decider`),
-so the homomorphism layer never imports the solvers.
+:meth:`fpgroups.Homomorphism.check_well_defined`
+(:func:`~fpgroups.homomorphism.set_default_decider`), so the homomorphism layer never
+imports the solvers.
 
 Examples
 --------
@@ -194,8 +195,10 @@ def _direct_product_shape(name: str) -> tuple[int | None, int]:
 
 def _knuth_bendix_method(P: Presentation, budget: float = 2.0, processes: int = 1,
                          simplify: bool = True, **_) -> Solver | None:
-    """One ordering search over the simplified presentation Q, P itself, and Q with a
-    generator added by a Tietze move, all side by side; the first confluent system wins.
+    """Run one ordering search over three presentations side by side.
+
+    They are the simplified presentation Q, P itself, and Q with a generator added by a
+    Tietze move; the first confluent system wins.
     """
     simple = _simplified(P) if simplify else None
     isos: dict[int, Any] = {}

@@ -125,7 +125,7 @@ class Homomorphism:
                 f"{len(images)} images given for {source.n_generators} source generators "
                 f"({', '.join(source.generators)})")
         words = []
-        for g, w in zip(source.generators, images):
+        for g, w in zip(source.generators, images, strict=True):
             try:
                 words.append(target.word(w))
             except (ValueError, TypeError) as e:
@@ -219,7 +219,7 @@ class Homomorphism:
     def format(self) -> str:
         """The images as text, ``a -> w, ...``."""
         return ", ".join(f"{g} -> {self.target.format(w)}"
-                         for g, w in zip(self.source.generators, self.images))
+                         for g, w in zip(self.source.generators, self.images, strict=True))
 
     def __repr__(self) -> str:
         return f"<Homomorphism {self.format()}>"
@@ -355,7 +355,8 @@ class Isomorphism:
                                               forward.source.n_generators,
                                               backward.source.n_generators),
                                      ("source relator", "target relator",
-                                      "source generator", "target generator")):
+                                      "source generator", "target generator"),
+                                     strict=True):
                 _check_proofs(part, n, what)
         if forward.source != backward.target or forward.target != backward.source:
             raise HomomorphismError("the backward map must go from the forward map's target "

@@ -20,7 +20,6 @@ Examples
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
-from typing import Union
 
 from ._parsing import is_valid_name, parse_presentation_text, parse_relator_text, parse_word_text
 from .errors import InvalidPresentationError, InvalidWordError, UnknownGeneratorError
@@ -28,7 +27,7 @@ from .words import Word
 
 __all__ = ["Presentation", "WordInput"]
 
-WordInput = Union[Word, str, Iterable[int]]
+WordInput = Word | str | Iterable[int]
 
 
 class Presentation:

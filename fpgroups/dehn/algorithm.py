@@ -193,8 +193,10 @@ class DehnSolver(Solver):
         return DehnReduction(word, out, Word(), tuple(steps), proof, self.presentation)
 
     def cyclic_reduce(self, w: WordInput, trace: bool = False) -> Word | DehnReduction:
-        """Cyclic Dehn reduction: a cyclically reduced conjugate of ``w`` with no
-        more-than-half relator subword read cyclically (for conjugacy and cyclic words).
+        """Reduce ``w`` by Dehn's algorithm read cyclically.
+
+        The result is a cyclically reduced conjugate of ``w`` with no more-than-half relator
+        subword read cyclically (for conjugacy and cyclic words).
 
         Examples
         --------

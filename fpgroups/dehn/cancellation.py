@@ -58,7 +58,9 @@ def small_cancellation(P: Presentation) -> SmallCancellation:
     >>> import fpgroups as fg
     >>> print(small_cancellation(fg.examples.get("surface3").presentation).summary())
     C'(1/6) holds (largest piece/relator ratio 1/12; C(12), T(12))
-      - C'(1/6): by Greendlinger's lemma (Lyndon-Schupp V.4.4) every nonempty freely reduced trivial word contains more than half of a relator, so Dehn's algorithm solves the word problem
+      - C'(1/6): by Greendlinger's lemma (Lyndon-Schupp V.4.4) every nonempty freely reduced
+      trivial word contains more than half of a relator, so Dehn's algorithm solves the word
+      problem
     """
     if not isinstance(P, Presentation):
         raise InvalidPresentationError(
@@ -111,6 +113,7 @@ class SmallCancellation:
 
     @property
     def t_q(self) -> int | None:
+        """The largest q with T(q), computed on first use (None: no short cycle, see above)."""
         if not self._t_q:
             self._t_q.append(_least_cycle(self.symmetrized))
         return self._t_q[0]
@@ -205,7 +208,7 @@ def _max_pieces(sym: tuple[Word, ...]) -> dict[Word, int]:
     """Longest common prefix of each element with any other (neighbours in sorted order)."""
     order = sorted(sym, key=lambda w: w.letters)
     best = {w: 0 for w in sym}
-    for a, b in zip(order, order[1:]):
+    for a, b in zip(order, order[1:], strict=False):
         k = _lcp(a.letters, b.letters)
         best[a] = max(best[a], k)
         best[b] = max(best[b], k)

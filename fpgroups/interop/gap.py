@@ -73,7 +73,9 @@ def _split_top_level(text: str) -> list[str]:
 
 
 def from_gap(text: str) -> Presentation:
-    """Read ``F := FreeGroup("a", ...);; G := F / [ ... ];;`` (also ``FreeGroup(n)``,
+    """Read a presentation from GAP code.
+
+    The code is ``F := FreeGroup("a", ...);; G := F / [ ... ];;`` (also ``FreeGroup(n)``,
     ``a := F.1;`` assignments, ``Comm(u, v)``, ``One(F)`` and ``u^v``).
 
     Raises

@@ -50,7 +50,7 @@ def to_kbmag(P: Presentation, ordering: str = "shortlex") -> str:
     """
     names, inverses = _kbmag_names(P)
     order, invs = [], []
-    for n, i in zip(names, inverses):
+    for n, i in zip(names, inverses, strict=True):
         order += [n, i]
         invs += [i, n]
 

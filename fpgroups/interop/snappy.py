@@ -1,4 +1,4 @@
-"""Presentations to and from SnapPy's ``fundamental_group()`` (no SnapPy needed).
+r"""Presentations to and from SnapPy's ``fundamental_group()`` (no SnapPy needed).
 
 SnapPy prints a fundamental group as::
 
@@ -17,7 +17,7 @@ one word in the same letters (SnapPy's ``meridian()``, ``longitude()``,
 Examples
 --------
 >>> import fpgroups as fg
->>> text = "Generators:\\n   a,b\\nRelators:\\n   aaabABBAb\\n"
+>>> text = "Generators:\n   a,b\nRelators:\n   aaabABBAb\n"
 >>> P = from_snappy(text)          # the figure-eight knot complement, SnapPy's m004
 >>> print(P)
 <a, b | a^3 b a^-1 b^-2 a^-1 b>

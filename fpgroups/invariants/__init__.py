@@ -1,5 +1,7 @@
-"""Invariants that tell groups apart: abelian invariants, Alexander polynomials, and counts
-of homomorphisms to small permutation groups.
+"""Invariants that tell groups apart.
+
+They are abelian invariants, Alexander polynomials, and counts of homomorphisms to small
+permutation groups.
 
 All three are invariants of the group, not of the presentation: every Tietze move leaves
 them unchanged (the tests check this on random chains of moves).

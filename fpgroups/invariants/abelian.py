@@ -55,7 +55,7 @@ def smith_normal_form(M: Sequence[Sequence[int]], n_columns: int | None = None) 
         for i in range(1, len(A)):  # clear the column
             q = A[i][0] // p
             if q:
-                A[i] = [a - q * b for a, b in zip(A[i], A[0])]
+                A[i] = [a - q * b for a, b in zip(A[i], A[0], strict=True)]
             if A[i][0]:
                 done = False
         for j in range(1, len(A[0])):  # clear the row
@@ -69,7 +69,7 @@ def smith_normal_form(M: Sequence[Sequence[int]], n_columns: int | None = None) 
             continue
         if any(x % p for row in A[1:] for x in row[1:]):  # enforce divisibility
             k = next(i for i in range(1, len(A)) if any(x % p for x in A[i][1:]))
-            A[0] = [a + b for a, b in zip(A[0], A[k])]
+            A[0] = [a + b for a, b in zip(A[0], A[k], strict=True)]
             continue
         diag.append(abs(p))
         A = [row[1:] for row in A[1:] if any(row[1:])]

@@ -167,9 +167,9 @@ def _fox_row(r, images, n) -> list[dict]:
         if x > 0:
             key = tuple(pos)
             row[g][key] = row[g].get(key, 0) + 1
-            pos = [a + b for a, b in zip(pos, images[g])]
+            pos = [a + b for a, b in zip(pos, images[g], strict=True)]
         else:
-            pos = [a - b for a, b in zip(pos, images[g])]
+            pos = [a - b for a, b in zip(pos, images[g], strict=True)]
             key = tuple(pos)
             row[g][key] = row[g].get(key, 0) - 1
     return [{e: c for e, c in d.items() if c} for d in row]
@@ -182,7 +182,7 @@ def _normalize(g, ts):
         return sympy.Integer(0)
     poly = sympy.Poly(g, *ts)
     lows = [min(m[k] for m in poly.monoms()) for k in range(len(ts))]
-    g = sympy.expand(g / sympy.Mul(*[t ** lo for t, lo in zip(ts, lows)]))
+    g = sympy.expand(g / sympy.Mul(*[t ** lo for t, lo in zip(ts, lows, strict=True)]))
     if sympy.Poly(g, *ts).LC() < 0:
         g = -g
     return g

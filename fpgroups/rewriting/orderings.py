@@ -219,9 +219,11 @@ class ShortLex(Ordering):
         return cls(len(generators), letters)
 
     def key(self, s: str) -> tuple:
+        """Return the sort key of ``s``: its length, then its letters ranked."""
         return (len(s), s.translate(self._trans))
 
     def describe(self, generators: Sequence[str] | None = None) -> str:
+        """Return ``shortlex`` and the letters least first, e.g. ``shortlex a < A < b < B``."""
         gens = generators or [f"x{i + 1}" for i in range(self.n_generators)]
         return "shortlex " + " < ".join(_letter_name(gens, k) for k in self.letter_order)
 
@@ -298,6 +300,7 @@ class Wreath(Ordering):
                                             for r, k in enumerate(idx)})
 
     def key(self, s: str) -> tuple:
+        """Return the sort key of ``s``: the top level's letters first, then the pieces."""
         return self._key(s, 0)
 
     def _key(self, s: str, depth: int) -> tuple:
@@ -317,6 +320,7 @@ class Wreath(Ordering):
         return (len(top), "".join(top).translate(self._ranks), tuple(pieces))
 
     def describe(self, generators: Sequence[str] | None = None) -> str:
+        """Return ``wreath`` and the levels lowest first, joined by ``<<``."""
         gens = generators or [f"x{i + 1}" for i in range(self.n_generators)]
         groups = []
         for lv in sorted(set(self.levels)):
@@ -360,12 +364,15 @@ class CustomOrdering(Ordering):
         self.name = name
 
     def key(self, s: str) -> Any:
+        """Return the caller's key of ``s`` decoded to a Word."""
         return self._word_key(decode(s))
 
     def describe(self, generators: Sequence[str] | None = None) -> str:
+        """Return the name given to the ordering."""
         return self.name
 
     def spec(self) -> dict:
+        """Return a JSON-friendly description (the kind and the name; the key is not kept)."""
         return {"kind": "custom", "name": self.name}
 
 

@@ -133,6 +133,7 @@ class FreeSolver(Solver):
 
     @property
     def certificate(self) -> str:
+        """Why the solver is complete: the group is free."""
         return "no relators: the group is free and freely reduced words are its normal forms"
 
     def _reduce(self, word: Word) -> Word:
@@ -181,6 +182,7 @@ class IsomorphicSolver(Solver):
         return self.isomorphism.inverse(self.inner._reduce(self.isomorphism(word)))
 
     def is_identity(self, w: WordInput) -> bool | None:
+        """Return the inner solver's answer for the image of ``w`` in ``Q``."""
         return self.inner.is_identity(self.isomorphism(self.presentation.word(w)))
 
 

@@ -80,6 +80,7 @@ class DirectProductSolver(Solver):
 
     @property
     def certificate(self) -> str:
+        """Why the solver is complete: the normal form of a direct product Z^m x F_k."""
         return (f"Z^{self.m} x F{self.presentation.n_generators - self.m}: w -> (exponent "
                 "sums of the central generators, w with them deleted) is an isomorphism "
                 "onto the direct product, so z^v f (f freely reduced) is a normal form")

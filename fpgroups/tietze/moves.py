@@ -239,7 +239,8 @@ def eliminate_generator(P: Presentation, generator: str | int, relator: int | No
     >>> eliminate_generator(P, "a", relator=0)
     Traceback (most recent call last):
     ...
-    fpgroups.errors.TietzeError: generator 'a' occurs 2 times in relator 0 (a b a b^-1), not exactly once
+    fpgroups.errors.TietzeError: generator 'a' occurs 2 times in relator 0 (a b a b^-1),
+    not exactly once
     """
     _check_presentation(P)
     gi = P.index(generator) if isinstance(generator, str) else \
@@ -332,9 +333,9 @@ def relabel(P: Presentation, order: Sequence[int] | None = None,
     if sorted(rel_order) != list(range(nr)):
         raise TietzeError(f"relator_order must be a permutation of 0..{nr - 1}")
     fwd_images: list[Word] = [Word()] * n
-    for j, (i, s) in enumerate(zip(order, signs)):
+    for j, (i, s) in enumerate(zip(order, signs, strict=True)):
         fwd_images[i - 1] = Word._from_reduced(((j + 1) * s,))
-    bwd_images = [Word._from_reduced((i * s,)) for i, s in zip(order, signs)]
+    bwd_images = [Word._from_reduced((i * s,)) for i, s in zip(order, signs, strict=True)]
     stub = Presentation(names)
     rels = [Homomorphism(P, stub, fwd_images)._apply(P.relators[k]) for k in rel_order]
     Q = Presentation(names, rels, name=P.name)
