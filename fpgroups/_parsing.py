@@ -41,7 +41,7 @@ _TOKEN_RE = re.compile(
 
 
 def is_valid_name(name: str) -> bool:
-    """True when ``name`` can be a generator name (``a``, ``u12``, ``x_1``, ``u13+``)."""
+    """Return True when ``name`` can be a generator name (``a``, ``u12``, ``x_1``, ``u13+``)."""
     return isinstance(name, str) and bool(_NAME_RE.match(name))
 
 

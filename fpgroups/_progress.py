@@ -26,7 +26,7 @@ __all__ = ["progress_bar", "budget_bar", "stderr_is_terminal", "completion_progr
 
 def progress_bar(total: float | None, desc: str, enabled: bool | None = None,
                  unit: str = " tasks"):
-    """A tqdm bar on stderr, or a silent stand-in with the same ``update``/``close``.
+    """Return a tqdm bar on stderr, or a silent stand-in with the same ``update``/``close``.
 
     With ``enabled=None`` the bar is shown only when stderr is a terminal and ``tqdm``
     is installed.
@@ -68,7 +68,7 @@ def budget_bar(seconds: float, desc: str, enabled: bool | None = None) -> Iterat
 
 
 def stderr_is_terminal() -> bool:
-    """True when stderr is an interactive terminal."""
+    """Return True when stderr is an interactive terminal."""
     try:
         return sys.stderr.isatty()
     except (AttributeError, ValueError):

@@ -122,7 +122,7 @@ def check_dehn_many(presentations: Sequence, *, max_length: int = 12,
 @contextmanager
 def open_executor(processes: int | None = None, dask_workers: int | None = None,
                   scheduler: str | None = None) -> Iterator[Any]:
-    """The executor a command line asks for, closed afterwards.
+    """Yield the executor a command line asks for, and close it afterwards.
 
     ``scheduler`` (an address such as ``tcp://host:8786``) connects a Dask Client to a
     running cluster; ``dask_workers`` starts a ``LocalCluster`` of that many one-thread
@@ -151,7 +151,7 @@ def open_executor(processes: int | None = None, dask_workers: int | None = None,
 
 
 def as_executor(executor: Any) -> Executor:
-    """A :class:`concurrent.futures.Executor` for ``executor``.
+    """Return a :class:`concurrent.futures.Executor` for ``executor``.
 
     A ``dask.distributed.Client`` becomes its ``get_executor(pure=False)`` (every task
     runs, even with equal arguments); an object with ``submit`` is returned as is.

@@ -61,7 +61,7 @@ class Example:
 
 # -- families ------------------------------------------------------------------------------
 def free_group(n: int) -> Presentation:
-    """The free group of rank ``n``.
+    """Return the free group of rank ``n``.
 
     Examples
     --------
@@ -90,7 +90,7 @@ def cyclic_group(n: int) -> Presentation:
 
 
 def dihedral_group(n: int) -> Presentation:
-    """The dihedral group of order 2n, ``<r, s | r^n, s^2, (r s)^2>``."""
+    """Return the dihedral group of order 2n, ``<r, s | r^n, s^2, (r s)^2>``."""
     return Presentation.parse(f"<r, s | r^{n}, s^2, (r s)^2>", name=f"D{2 * n}")
 
 
@@ -150,7 +150,7 @@ def pure_braid_group(n: int) -> Presentation:
 
 
 def surface_group(genus: int) -> Presentation:
-    """The closed orientable surface group ``<a1, b1, ... | [a1, b1] ... [ag, bg]>``.
+    """Return the closed orientable surface group ``<a1, b1, ... | [a1, b1] ... [ag, bg]>``.
 
     For genus <= 13 the generators are a, b, c, d, ... as in ``tests/data/groups.json``.
     """
@@ -163,12 +163,12 @@ def surface_group(genus: int) -> Presentation:
 
 
 def triangle_group(l: int, m: int, n: int) -> Presentation:
-    """The von Dyck group ``<a, b | a^l, b^m, (a b)^n>``."""
+    """Return the von Dyck group ``<a, b | a^l, b^m, (a b)^n>``."""
     return Presentation.parse(f"<a, b | a^{l}, b^{m}, (a b)^{n}>", name=f"D({l},{m},{n})")
 
 
 def torus_knot_group(p: int, q: int) -> Presentation:
-    """The (p, q) torus knot group ``<u, v | u^p = v^q>``."""
+    """Return the (p, q) torus knot group ``<u, v | u^p = v^q>``."""
     return Presentation.parse(f"<u, v | u^{p} = v^{q}>", name=f"T({p},{q})")
 
 
@@ -257,12 +257,12 @@ def catalogue() -> dict[str, Example]:
 
 
 def names() -> list[str]:
-    """The catalogue's names, in catalogue order."""
+    """Return the catalogue's names, in catalogue order."""
     return list(catalogue())
 
 
 def get(name: str) -> Example:
-    """The example called ``name``.
+    """Return the example called ``name``.
 
     Raises
     ------

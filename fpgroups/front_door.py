@@ -70,7 +70,7 @@ __all__ = ["word_problem", "METHODS", "clear_cache"]
 def word_problem(P: Presentation, budget: float = 2.0, *, processes: int = 1,
                  simplify: bool = True, cache: bool = True, recognize: bool = True,
                  **options) -> Solver:
-    """The best proven word-problem solver available for ``P`` (the front door).
+    """Return the best proven word-problem solver available for ``P`` (the front door).
 
     1. No relators: free reduction (:class:`FreeSolver`).
     1b. Small torsion-free presentations whose relators lie in the commutator subgroup
@@ -248,7 +248,7 @@ def _dehn_method(P: Presentation, dehn_hypothesis: str | None = None, **_) -> So
 
 
 def _dehn_incomplete(P: Presentation, **_) -> Solver | None:
-    """The last resort: Dehn's algorithm, not known to be complete (with a warning)."""
+    """Return the last resort: Dehn's algorithm, not known to be complete (with a warning)."""
     warnings.warn(f"no complete word-problem solver was found for {P}: Dehn's algorithm "
                   "answers True when it proves a word trivial and None otherwise "
                   "(complete=None)", IncompleteSolverWarning, stacklevel=3)

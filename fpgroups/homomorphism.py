@@ -57,7 +57,7 @@ class VerificationRecord:
         return all(c.status == "proven" for c in self.checks)
 
     def methods(self) -> list[str]:
-        """The distinct methods used, sorted."""
+        """Return the distinct methods used, sorted."""
         return sorted({c.method for c in self.checks})
 
     def __str__(self) -> str:
@@ -143,7 +143,7 @@ class Homomorphism:
         return (Homomorphism, (self.source, self.target, self.images))
 
     def __call__(self, w: WordInput) -> Word:
-        """The image of a source word."""
+        """Return the image of a source word."""
         return self._apply(self.source.word(w))
 
     def _apply(self, w: Word) -> Word:
@@ -159,7 +159,7 @@ class Homomorphism:
         return Word._from_reduced(tuple(out))
 
     def then(self, other: Homomorphism) -> Homomorphism:
-        """The composite ``other o self`` (first this map, then ``other``).
+        """Return the composite ``other o self`` (first this map, then ``other``).
 
         Raises
         ------
@@ -217,7 +217,7 @@ class Homomorphism:
         return VerificationRecord(tuple(checks))
 
     def format(self) -> str:
-        """The images as text, ``a -> w, ...``."""
+        """Return the images as text, ``a -> w, ...``."""
         return ", ".join(f"{g} -> {self.target.format(w)}"
                          for g, w in zip(self.source.generators, self.images, strict=True))
 
@@ -280,7 +280,7 @@ def _decide(P: Presentation, w: Word, name: str, cache: dict) -> Check:
 
 
 def _complete_solver(P: Presentation, decider: Decider = None):
-    """A solver for ``P`` that is complete, or False."""
+    """Return a solver for ``P`` that is complete, or False."""
     if decider is None:
         decider = _DEFAULT_DECIDER[0]
         if decider is None:
@@ -395,15 +395,15 @@ class Isomorphism:
         return self._steps or (self,)
 
     def __call__(self, w: WordInput) -> Word:
-        """The image in Q of a word of P."""
+        """Return the image in Q of a word of P."""
         return self.forward(w)
 
     def inverse(self, v: WordInput) -> Word:
-        """The image in P of a word of Q."""
+        """Return the image in P of a word of Q."""
         return self.backward(v)
 
     def inverted(self) -> Isomorphism:
-        """The inverse isomorphism ``Q -> P``."""
+        """Return the inverse isomorphism ``Q -> P``."""
         p = self.proofs
         proofs = None if p is None else (p[1], p[0], p[3], p[2])
         steps = tuple(s.inverted() for s in reversed(self._steps))
@@ -411,7 +411,7 @@ class Isomorphism:
                            f"inverse of {self.description}" if self.description else "", steps)
 
     def then(self, other: Isomorphism) -> Isomorphism:
-        """The composite: first this isomorphism, then ``other`` (proofs composed lazily)."""
+        """Return the composite: first this isomorphism, then ``other`` (proofs composed lazily)."""
         fwd = self.forward.then(other.forward)
         bwd = other.backward.then(self.backward)
         iso = Isomorphism(fwd, bwd, None, "", self.steps + other.steps)
@@ -487,7 +487,7 @@ class Isomorphism:
         return [s.verify() for s in self.steps]
 
     def format(self) -> str:
-        """Generator images both ways, as text."""
+        """Return the generator images both ways, as text."""
         return (f"forward:  {self.forward.format()}\n"
                 f"backward: {self.backward.format()}")
 

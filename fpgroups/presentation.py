@@ -119,7 +119,7 @@ class Presentation:
 
     @classmethod
     def free(cls, n: int, names: Sequence[str] | None = None) -> Presentation:
-        """The free group of rank ``n`` (generators ``x1..xn`` or ``a, b, ...`` when n <= 26).
+        """Return the free group of rank ``n`` (generators ``a, b, ...``, or ``x1..xn`` if n > 26).
 
         Examples
         --------
@@ -157,7 +157,7 @@ class Presentation:
         return sum(map(len, self._relators))
 
     def is_free(self) -> bool:
-        """True when there are no nontrivial relators (then the group is free)."""
+        """Return True when there are no nontrivial relators (then the group is free)."""
         return all(len(r) == 0 for r in self._relators)
 
     def index(self, generator: str) -> int:
@@ -168,7 +168,7 @@ class Presentation:
             raise UnknownGeneratorError(generator, self._generators) from None
 
     def generator(self, g: str | int) -> Word:
-        """The generator (by name or 1-based index) as a one-letter word."""
+        """Return the generator (by name or 1-based index) as a one-letter word."""
         i = self.index(g) if isinstance(g, str) else g
         if not 1 <= abs(i) <= self.n_generators:
             raise InvalidWordError(f"generator index {i} out of range 1..{self.n_generators}", i)
@@ -176,7 +176,7 @@ class Presentation:
 
     # -- words -----------------------------------------------------------------------
     def word(self, w: WordInput) -> Word:
-        """A word of this presentation from text, letters, or a Word (range-checked).
+        """Return a word of this presentation from text, letters, or a Word (range-checked).
 
         Raises
         ------
@@ -260,11 +260,11 @@ class Presentation:
         return (Presentation, (self._generators, self._relators, self._name))
 
     def with_relators(self, relators: Sequence[WordInput]) -> Presentation:
-        """Same generators, other relators."""
+        """Return a presentation with the same generators and other relators."""
         return Presentation(self._generators, relators, name=self._name)
 
     def renamed(self, names: Sequence[str]) -> Presentation:
-        """Same relators, other generator names."""
+        """Return a presentation with the same relators and other generator names."""
         if len(names) != self.n_generators:
             raise InvalidPresentationError(
                 f"{len(names)} names given for {self.n_generators} generators")
@@ -320,7 +320,7 @@ class Presentation:
         return to_kbmag(self, ordering=ordering)
 
     def to_sympy(self):
-        """A sympy ``FpGroup`` (or ``FreeGroup`` when there are no relators)."""
+        """Return a sympy ``FpGroup`` (or ``FreeGroup`` when there are no relators)."""
         from .interop.sympy import to_sympy
         return to_sympy(self)
 
@@ -331,7 +331,7 @@ class Presentation:
         return from_sympy(group)
 
     def to_dict(self) -> dict:
-        """A JSON-friendly dict: generators and relators as text."""
+        """Return a JSON-friendly dict: generators and relators as text."""
         return {"generators": list(self._generators),
                 "relators": [self.format(r) for r in self._relators],
                 **({"name": self._name} if self._name else {})}

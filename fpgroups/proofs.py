@@ -52,7 +52,7 @@ class Factor:
     conjugator: Word = Word()
 
     def word(self, P: Presentation) -> Word:
-        """The factor as a word of the free group on ``P``'s generators."""
+        """Return the factor as a word of the free group on ``P``'s generators."""
         if not 0 <= self.relator < len(P.relators):
             raise VerificationError(
                 f"proof refers to relator {self.relator}, but the presentation has "
@@ -77,14 +77,14 @@ class Consequence:
     factors: tuple[Factor, ...] = ()
 
     def word(self, P: Presentation) -> Word:
-        """The product, freely reduced."""
+        """Return the product, freely reduced."""
         out = Word()
         for f in self.factors:
             out = out * f.word(P)
         return out
 
     def proves(self, P: Presentation, w: Word) -> bool:
-        """True when the product equals ``w`` in the free group (so ``w`` is trivial in P)."""
+        """Return True when the product is ``w`` in the free group (so ``w`` is trivial in P)."""
         return self.word(P) == w
 
     def check(self, P: Presentation, w: Word) -> None:
@@ -99,12 +99,12 @@ class Consequence:
         return Consequence(self.factors + other.factors)
 
     def inverse(self) -> Consequence:
-        """A proof for the inverse word."""
+        """Return a proof for the inverse word."""
         return Consequence(tuple(Factor(f.relator, -f.exponent, f.conjugator)
                                  for f in reversed(self.factors)))
 
     def conjugate(self, g: Word) -> Consequence:
-        """A proof for ``g^-1 w g``."""
+        """Return a proof for ``g^-1 w g``."""
         return Consequence(tuple(Factor(f.relator, f.exponent, f.conjugator * g)
                                  for f in self.factors))
 
@@ -130,7 +130,7 @@ def map_consequence(proof: Consequence, hom,
 
 def lift_generator_proofs(w: Word, image, generator_proofs: Sequence[Consequence]
                           ) -> Consequence:
-    """A proof that ``w^-1 F(w)`` is trivial, from proofs that each ``x^-1 F(x)`` is.
+    """Return a proof that ``w^-1 F(w)`` is trivial, from proofs that each ``x^-1 F(x)`` is.
 
     ``image`` is the map F on words; ``generator_proofs[i]`` proves ``x^-1 F(x)`` for
     generator ``x = i + 1``. With ``F(h_i) = h_i t_i`` and ``p_i = h_1 ... h_i`` one has
@@ -149,7 +149,7 @@ def lift_generator_proofs(w: Word, image, generator_proofs: Sequence[Consequence
 
 def conjugacy_proof(P: Presentation, w: Word, indices: Sequence[int] | None = None
                     ) -> Consequence | None:
-    """A one-factor proof when ``w`` is a conjugate of a relator or its inverse, else None.
+    """Return a one-factor proof when ``w`` is a conjugate of a relator or its inverse, else None.
 
     Covers cyclic permutations and inverses of relators (the usual Tietze side condition).
 

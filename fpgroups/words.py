@@ -151,7 +151,7 @@ class Word:
 
     @classmethod
     def identity(cls) -> Word:
-        """The empty word.
+        """Return the empty word.
 
         Examples
         --------
@@ -162,7 +162,7 @@ class Word:
 
     @classmethod
     def generator(cls, i: int) -> Word:
-        """The one-letter word ``i`` (negative for an inverse).
+        """Return the one-letter word ``i`` (negative for an inverse).
 
         Examples
         --------
@@ -173,7 +173,7 @@ class Word:
 
     @classmethod
     def product(cls, factors: Iterable[WordLike]) -> Word:
-        """The product of many words in one linear pass (one free reduction at the end).
+        """Return the product of many words in one linear pass (one free reduction at the end).
 
         Multiplying ``k`` words one at a time copies the growing prefix each time; this
         concatenates all letters and reduces once.
@@ -285,7 +285,7 @@ class Word:
         return Word._from_reduced(a[: la - k] + b[k:])
 
     def inverse(self) -> Word:
-        """The inverse word (reversed, letters negated).
+        """Return the inverse word (reversed, letters negated).
 
         Examples
         --------
@@ -312,7 +312,7 @@ class Word:
         return Word._from_reduced(conj._letters + body + conj.inverse()._letters)
 
     def conjugate(self, g: Word) -> Word:
-        """The conjugate ``g^-1 w g`` (GAP's ``w^g``).
+        """Return the conjugate ``g^-1 w g`` (GAP's ``w^g``).
 
         Examples
         --------
@@ -322,7 +322,7 @@ class Word:
         return g.inverse() * self * g
 
     def commutator(self, other: Word) -> Word:
-        """The commutator ``[w, v] = w^-1 v^-1 w v`` (GAP's ``Comm``).
+        """Return the commutator ``[w, v] = w^-1 v^-1 w v`` (GAP's ``Comm``).
 
         Examples
         --------
@@ -333,7 +333,7 @@ class Word:
 
     # -- cyclic words --------------------------------------------------------------
     def is_cyclically_reduced(self) -> bool:
-        """True when the first letter is not the inverse of the last."""
+        """Return True when the first letter is not the inverse of the last."""
         t = self._letters
         return len(t) < 2 or t[0] != -t[-1]
 
@@ -357,7 +357,7 @@ class Word:
         return Word._from_reduced(t[:i]), Word._from_reduced(t[i: j + 1])
 
     def cyclically_reduce(self) -> Word:
-        """The cyclically reduced core of the word (a conjugate of it).
+        """Return the cyclically reduced core of the word (a conjugate of it).
 
         Examples
         --------
@@ -367,7 +367,7 @@ class Word:
         return self.cyclic_decomposition()[1]
 
     def cyclic_permutations(self) -> Iterator[Word]:
-        """The distinct cyclic permutations of the cyclically reduced core.
+        """Return the distinct cyclic permutations of the cyclically reduced core.
 
         Examples
         --------
@@ -402,7 +402,7 @@ class Word:
 
     # -- statistics and search ------------------------------------------------------
     def exponent_sum(self, generator: int) -> int:
-        """Number of occurrences of ``generator`` minus those of its inverse.
+        """Count the occurrences of ``generator`` minus those of its inverse.
 
         Examples
         --------
@@ -436,7 +436,7 @@ class Word:
         return max(max(t), -min(t)) if t else 0
 
     def generators_used(self) -> frozenset[int]:
-        """The set of generator indices (positive) that occur."""
+        """Return the set of generator indices (positive) that occur."""
         return frozenset(map(abs, self._letters))
 
     def find(self, sub: WordLike, start: int = 0) -> int:
@@ -476,7 +476,7 @@ class Word:
             pos += size - pos % size
 
     def count(self, sub: WordLike) -> int:
-        """Number of (possibly overlapping) occurrences of the subword ``sub``.
+        """Count the (possibly overlapping) occurrences of the subword ``sub``.
 
         Examples
         --------

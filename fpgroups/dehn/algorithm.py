@@ -101,11 +101,11 @@ class DehnReduction:
     presentation: Presentation
 
     def relation(self) -> Word:
-        """The word ``conjugator^-1 input conjugator output^-1`` that the proof proves trivial."""
+        """Return the word ``conjugator^-1 input conjugator output^-1`` the proof proves trivial."""
         return self.input.conjugate(self.conjugator) * self.output.inverse()
 
     def consequence(self) -> Consequence:
-        """The explicit product of conjugates of relators equal to :meth:`relation`."""
+        """Return the explicit product of conjugates of relators equal to :meth:`relation`."""
         return self.proof
 
     def check(self) -> None:
@@ -239,7 +239,10 @@ class DehnSolver(Solver):
         return DehnReduction(word, core, conj, tuple(steps), proof, self.presentation)
 
     def is_identity(self, w: WordInput) -> bool | None:
-        """True if Dehn reduces ``w`` to the empty word; False only if complete; else None."""
+        """Return True if Dehn reduces ``w`` to the empty word, else False or None.
+
+        False only when the solver is complete; otherwise None.
+        """
         return super().is_identity(w)
 
     def long_subword(self, w: WordInput) -> tuple[int, int] | None:
@@ -255,7 +258,7 @@ class DehnSolver(Solver):
 
 
 def dehn_method(P: Presentation, **options) -> DehnSolver | None:
-    """A :class:`DehnSolver` when Dehn's algorithm is proven complete for ``P``, else None.
+    """Return a :class:`DehnSolver` when Dehn's algorithm is proven complete for ``P``, else None.
 
     Suitable for :func:`fpgroups.word_problem` (the front door's registry).
 

@@ -43,7 +43,7 @@ T_SEARCH_LIMIT = 12
 
 
 def small_cancellation(P: Presentation) -> SmallCancellation:
-    """The small cancellation report of ``P``.
+    """Return the small cancellation report of ``P``.
 
     Parameters
     ----------
@@ -104,11 +104,11 @@ class SmallCancellation:
 
     # -- the conditions ---------------------------------------------------------------
     def c_prime(self, lam: Fraction | float) -> bool:
-        """True when C'(λ) holds: every piece is shorter than λ times its relator."""
+        """Return True when C'(λ) holds: every piece is shorter than λ times its relator."""
         return self.piece_ratio < Fraction(lam)
 
     def satisfies_c(self, p: int) -> bool:
-        """True when C(p) holds."""
+        """Return True when C(p) holds."""
         return self.c_p is None or p <= self.c_p
 
     @property
@@ -119,7 +119,7 @@ class SmallCancellation:
         return self._t_q[0]
 
     def satisfies_t(self, q: int) -> bool:
-        """True when T(q) holds (q <= :data:`T_SEARCH_LIMIT` + 1 when no cycle was found)."""
+        """Return True when T(q) holds (q <= :data:`T_SEARCH_LIMIT` + 1 when no cycle was found)."""
         t = self.t_q
         return q <= (T_SEARCH_LIMIT + 1 if t is None else t)
 
@@ -153,7 +153,7 @@ class SmallCancellation:
                 "Greendlinger's lemma, Lyndon-Schupp V.4.4")
 
     def theorems(self) -> tuple[str, ...]:
-        """The theorems whose hypotheses hold, each with what it proves (nothing more)."""
+        """Return the theorems whose hypotheses hold, each with what it proves (nothing more)."""
         out = []
         if not self.symmetrized:
             out.append("no relators: the group is free and free reduction solves the word "
@@ -179,7 +179,7 @@ class SmallCancellation:
         return tuple(out)
 
     def summary(self) -> str:
-        """A short report: the conditions, then the theorems that apply."""
+        """Return a short report: the conditions, then the theorems that apply."""
         head = "C'(1/6) holds" if self.dehn_complete else "C'(1/6) fails"
         c = "C(p) for all p" if self.c_p is None else f"C({self.c_p})"
         t = (f"T(q) for q <= {T_SEARCH_LIMIT + 1}" if self.t_q is None else f"T({self.t_q})")

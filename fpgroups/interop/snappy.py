@@ -41,7 +41,7 @@ __all__ = ["from_snappy", "to_snappy", "snappy_word"]
 
 
 def from_snappy(group: str | Any, name: str | None = None) -> Presentation:
-    """The presentation of SnapPy's ``fundamental_group()`` text (or object).
+    """Return the presentation of SnapPy's ``fundamental_group()`` text (or object).
 
     Parameters
     ----------
@@ -100,7 +100,7 @@ def to_snappy(P: Presentation) -> str:
 
 
 def snappy_word(P: Presentation, text: str) -> Word:
-    """A word written in SnapPy's letters (``'aBAb'``) over ``P``'s generators.
+    """Return a word written in SnapPy's letters (``'aBAb'``) over ``P``'s generators.
 
     Raises
     ------

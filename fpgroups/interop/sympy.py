@@ -11,7 +11,7 @@ __all__ = ['to_sympy', 'from_sympy']
 
 # -- sympy -------------------------------------------------------------------------------
 def to_sympy(P: Presentation):
-    """A sympy ``FpGroup`` on symbols named like the generators.
+    """Return a sympy ``FpGroup`` on symbols named like the generators.
 
     Examples
     --------

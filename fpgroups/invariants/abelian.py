@@ -35,7 +35,7 @@ def relation_matrix(P: Presentation) -> list[list[int]]:
 
 
 def smith_normal_form(M: Sequence[Sequence[int]], n_columns: int | None = None) -> list[int]:
-    """The nonzero diagonal entries ``d1 | d2 | ...`` of the Smith normal form of ``M``.
+    """Return the nonzero diagonal entries ``d1 | d2 | ...`` of the Smith normal form of ``M``.
 
     Examples
     --------
@@ -77,7 +77,7 @@ def smith_normal_form(M: Sequence[Sequence[int]], n_columns: int | None = None) 
 
 
 def abelian_invariants(P: Presentation, primary: bool = True) -> tuple[int, ...]:
-    """The abelianization of ``P``: torsion (prime powers, GAP's convention), then 0 per Z.
+    """Return the abelianization of ``P``: torsion (prime powers, GAP's convention), then 0 per Z.
 
     Parameters
     ----------

@@ -25,7 +25,7 @@ __all__ = ['alexander_polynomial']
 
 
 def _integer_kernel(M: list[list[int]], n: int) -> list[list[int]]:
-    """A lattice basis of ``{v in Z^n : M v = 0}`` (column operations tracking U)."""
+    """Return a lattice basis of ``{v in Z^n : M v = 0}`` (column operations tracking U)."""
     A = [list(row) for row in M]
     U = [[int(i == j) for j in range(n)] for i in range(n)]  # columns of U: basis vectors
     col = 0
@@ -55,7 +55,7 @@ def _integer_kernel(M: list[list[int]], n: int) -> list[list[int]]:
 # -- Alexander polynomial ------------------------------------------------------------------
 def alexander_polynomial(P: Presentation, meridians: Sequence[int] | None = None,
                          multivariable: bool = False, simplify: bool = True):
-    """The Alexander polynomial by Fox calculus, normalized.
+    """Return the Alexander polynomial by Fox calculus, normalized.
 
     The Alexander matrix (Fox derivatives of the relators, pushed to the free
     abelianization) has its ``(n-1)``-minors' gcd as the polynomial; it is normalized to

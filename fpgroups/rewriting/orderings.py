@@ -50,7 +50,7 @@ __all__ = ["Ordering", "ShortLex", "Wreath", "CustomOrdering", "as_ordering",
 
 # -- the internal alphabet -----------------------------------------------------------------
 def letter_index(x: int) -> int:
-    """Internal index of a letter: ``+i -> 2(i-1)``, ``-i -> 2(i-1)+1``.
+    """Return the internal index of a letter: ``+i -> 2(i-1)``, ``-i -> 2(i-1)+1``.
 
     Examples
     --------
@@ -76,7 +76,7 @@ _DECODE: dict[str, int] = {}
 
 
 def encode(word: Word | Sequence[int]) -> str:
-    """A word as the internal string (one character per letter).
+    """Return a word as the internal string (one character per letter).
 
     Examples
     --------
@@ -95,7 +95,7 @@ def encode(word: Word | Sequence[int]) -> str:
 
 
 def decode(s: str) -> Word:
-    """The Word of an internal string (the string must be freely reduced)."""
+    """Return the Word of an internal string (the string must be freely reduced)."""
     dec = _DECODE
     try:
         return Word._from_reduced(tuple([dec[c] for c in s]))
@@ -168,11 +168,11 @@ class Ordering:
         raise NotImplementedError
 
     def less(self, u: Word | Sequence[int], v: Word | Sequence[int]) -> bool:
-        """True when ``u < v`` (words given as Words or letter sequences)."""
+        """Return True when ``u < v`` (words given as Words or letter sequences)."""
         return self.key(encode(u)) < self.key(encode(v))
 
     def describe(self, generators: Sequence[str] | None = None) -> str:  # pragma: no cover
-        """A short human-readable description."""
+        """Return a short human-readable description."""
         raise NotImplementedError
 
     def __repr__(self) -> str:
@@ -228,7 +228,7 @@ class ShortLex(Ordering):
         return "shortlex " + " < ".join(_letter_name(gens, k) for k in self.letter_order)
 
     def spec(self) -> dict:
-        """A JSON-friendly description (letters as signed ints, least first)."""
+        """Return a JSON-friendly description (letters as signed ints, least first)."""
         return {"kind": "shortlex", "order": [index_letter(k) for k in self.letter_order]}
 
     def __eq__(self, other):
@@ -330,7 +330,7 @@ class Wreath(Ordering):
         return "wreath " + " << ".join(groups)
 
     def spec(self) -> dict:
-        """A JSON-friendly description (levels per letter, letters as signed ints)."""
+        """Return a JSON-friendly description (levels per letter, letters as signed ints)."""
         return {"kind": "wreath",
                 "levels": {index_letter(k): lv for k, lv in enumerate(self.levels)},
                 "order": [index_letter(k) for k in self.shortlex.letter_order]}

@@ -82,17 +82,17 @@ class Solver(ABC):
         """Reduce a (range-checked) word of the presentation."""
 
     def normal_form(self, w: WordInput) -> Word:
-        """A representative of the element of ``w`` (canonical when ``self.canonical``)."""
+        """Return a representative of the element of ``w`` (canonical when ``self.canonical``)."""
         return self._reduce(self.presentation.word(w))
 
     def is_identity(self, w: WordInput) -> bool | None:
-        """True if ``w`` is proven trivial; False only if proven nontrivial; else None."""
+        """Return True if ``w`` is proven trivial; False only if proven nontrivial; else None."""
         if not self.normal_form(w):
             return True
         return False if self.complete is True else None
 
     def equal(self, u: WordInput, v: WordInput) -> bool | None:
-        """True if ``u`` and ``v`` are proven equal; False only if proven different; else None."""
+        """Return True if proven ``u == v``; False only if proven ``u != v``; else None."""
         P = self.presentation
         uw, vw = P.word(u), P.word(v)
         if self.canonical and self.complete is True:

@@ -29,7 +29,7 @@ __all__ = ["DirectProductSolver", "direct_product_presentation"]
 
 
 def direct_product_presentation(m: int, k: int, names=None) -> Presentation:
-    """The standard presentation of ``Z^m x F_k``: the first m generators are central.
+    """Return the standard presentation of ``Z^m x F_k``: the first m generators are central.
 
     Examples
     --------

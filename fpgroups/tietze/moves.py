@@ -359,7 +359,10 @@ def _check_presentation(P) -> None:
 
 
 def _index(value, what: str) -> int:
-    """An integer index (bools and floats are refused), else TietzeError naming it."""
+    """Return ``value`` as an integer index, else raise a TietzeError naming ``what``.
+
+    Bools and floats are refused.
+    """
     if isinstance(value, bool):
         raise TietzeError(f"{what} must be an integer, got {value!r}")
     try:

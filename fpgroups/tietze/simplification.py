@@ -176,7 +176,7 @@ def _best_substitution(rels: tuple[Word, ...]):
 
 
 def _best_elimination(Q: Presentation):
-    """(generator, relator) whose elimination grows the total length least, or None."""
+    """Return the (generator, relator) whose elimination grows the total length least, or None."""
     best, best_key = None, None
     rels = Q.relators
     for k, r in enumerate(rels):
