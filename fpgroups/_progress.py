@@ -26,7 +26,7 @@ __all__ = ["progress_bar", "budget_bar", "stderr_is_terminal", "completion_progr
 
 def progress_bar(total: float | None, desc: str, enabled: bool | None = None,
                  unit: str = " tasks"):
-    """A tqdm bar on stderr, or a silent stand-in with the same ``update``/``close``.
+    """Return a tqdm bar on stderr, or a silent stand-in with the same ``update``/``close``.
 
     With ``enabled=None`` the bar is shown only when stderr is a terminal and ``tqdm``
     is installed.
@@ -68,7 +68,7 @@ def budget_bar(seconds: float, desc: str, enabled: bool | None = None) -> Iterat
 
 
 def stderr_is_terminal() -> bool:
-    """True when stderr is an interactive terminal."""
+    """Return True when stderr is an interactive terminal."""
     try:
         return sys.stderr.isatty()
     except (AttributeError, ValueError):
@@ -93,9 +93,10 @@ class _NoBar:
 
 
 def completion_progress(progress):
-    """The progress callback of a Knuth-Bendix run: ``progress`` itself when callable,
-    None when False, else a tqdm bar (rules processed, pending pairs) when stderr is a
-    terminal and tqdm is installed.
+    """Return the progress callback of a Knuth-Bendix run.
+
+    That is ``progress`` itself when callable, None when False, else a tqdm bar (rules
+    processed, pending pairs) when stderr is a terminal and tqdm is installed.
     """
     if progress is False:
         return None

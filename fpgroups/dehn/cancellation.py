@@ -43,7 +43,7 @@ T_SEARCH_LIMIT = 12
 
 
 def small_cancellation(P: Presentation) -> SmallCancellation:
-    """The small cancellation report of ``P``.
+    """Return the small cancellation report of ``P``.
 
     Parameters
     ----------
@@ -58,7 +58,9 @@ def small_cancellation(P: Presentation) -> SmallCancellation:
     >>> import fpgroups as fg
     >>> print(small_cancellation(fg.examples.get("surface3").presentation).summary())
     C'(1/6) holds (largest piece/relator ratio 1/12; C(12), T(12))
-      - C'(1/6): by Greendlinger's lemma (Lyndon-Schupp V.4.4) every nonempty freely reduced trivial word contains more than half of a relator, so Dehn's algorithm solves the word problem
+      - C'(1/6): by Greendlinger's lemma (Lyndon-Schupp V.4.4) every nonempty freely reduced
+      trivial word contains more than half of a relator, so Dehn's algorithm solves the word
+      problem
     """
     if not isinstance(P, Presentation):
         raise InvalidPresentationError(
@@ -102,21 +104,22 @@ class SmallCancellation:
 
     # -- the conditions ---------------------------------------------------------------
     def c_prime(self, lam: Fraction | float) -> bool:
-        """True when C'(λ) holds: every piece is shorter than λ times its relator."""
+        """Return True when C'(λ) holds: every piece is shorter than λ times its relator."""
         return self.piece_ratio < Fraction(lam)
 
     def satisfies_c(self, p: int) -> bool:
-        """True when C(p) holds."""
+        """Return True when C(p) holds."""
         return self.c_p is None or p <= self.c_p
 
     @property
     def t_q(self) -> int | None:
+        """The largest q with T(q), computed on first use (None: no short cycle, see above)."""
         if not self._t_q:
             self._t_q.append(_least_cycle(self.symmetrized))
         return self._t_q[0]
 
     def satisfies_t(self, q: int) -> bool:
-        """True when T(q) holds (q <= :data:`T_SEARCH_LIMIT` + 1 when no cycle was found)."""
+        """Return True when T(q) holds (q <= :data:`T_SEARCH_LIMIT` + 1 when no cycle was found)."""
         t = self.t_q
         return q <= (T_SEARCH_LIMIT + 1 if t is None else t)
 
@@ -150,7 +153,7 @@ class SmallCancellation:
                 "Greendlinger's lemma, Lyndon-Schupp V.4.4")
 
     def theorems(self) -> tuple[str, ...]:
-        """The theorems whose hypotheses hold, each with what it proves (nothing more)."""
+        """Return the theorems whose hypotheses hold, each with what it proves (nothing more)."""
         out = []
         if not self.symmetrized:
             out.append("no relators: the group is free and free reduction solves the word "
@@ -176,7 +179,7 @@ class SmallCancellation:
         return tuple(out)
 
     def summary(self) -> str:
-        """A short report: the conditions, then the theorems that apply."""
+        """Return a short report: the conditions, then the theorems that apply."""
         head = "C'(1/6) holds" if self.dehn_complete else "C'(1/6) fails"
         c = "C(p) for all p" if self.c_p is None else f"C({self.c_p})"
         t = (f"T(q) for q <= {T_SEARCH_LIMIT + 1}" if self.t_q is None else f"T({self.t_q})")
@@ -205,7 +208,7 @@ def _max_pieces(sym: tuple[Word, ...]) -> dict[Word, int]:
     """Longest common prefix of each element with any other (neighbours in sorted order)."""
     order = sorted(sym, key=lambda w: w.letters)
     best = {w: 0 for w in sym}
-    for a, b in zip(order, order[1:]):
+    for a, b in zip(order, order[1:], strict=False):
         k = _lcp(a.letters, b.letters)
         best[a] = max(best[a], k)
         best[b] = max(best[b], k)

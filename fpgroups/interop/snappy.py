@@ -1,4 +1,4 @@
-"""Presentations to and from SnapPy's ``fundamental_group()`` (no SnapPy needed).
+r"""Presentations to and from SnapPy's ``fundamental_group()`` (no SnapPy needed).
 
 SnapPy prints a fundamental group as::
 
@@ -17,7 +17,7 @@ one word in the same letters (SnapPy's ``meridian()``, ``longitude()``,
 Examples
 --------
 >>> import fpgroups as fg
->>> text = "Generators:\\n   a,b\\nRelators:\\n   aaabABBAb\\n"
+>>> text = "Generators:\n   a,b\nRelators:\n   aaabABBAb\n"
 >>> P = from_snappy(text)          # the figure-eight knot complement, SnapPy's m004
 >>> print(P)
 <a, b | a^3 b a^-1 b^-2 a^-1 b>
@@ -41,7 +41,7 @@ __all__ = ["from_snappy", "to_snappy", "snappy_word"]
 
 
 def from_snappy(group: str | Any, name: str | None = None) -> Presentation:
-    """The presentation of SnapPy's ``fundamental_group()`` text (or object).
+    """Return the presentation of SnapPy's ``fundamental_group()`` text (or object).
 
     Parameters
     ----------
@@ -100,7 +100,7 @@ def to_snappy(P: Presentation) -> str:
 
 
 def snappy_word(P: Presentation, text: str) -> Word:
-    """A word written in SnapPy's letters (``'aBAb'``) over ``P``'s generators.
+    """Return a word written in SnapPy's letters (``'aBAb'``) over ``P``'s generators.
 
     Raises
     ------

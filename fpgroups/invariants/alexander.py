@@ -25,7 +25,7 @@ __all__ = ['alexander_polynomial']
 
 
 def _integer_kernel(M: list[list[int]], n: int) -> list[list[int]]:
-    """A lattice basis of ``{v in Z^n : M v = 0}`` (column operations tracking U)."""
+    """Return a lattice basis of ``{v in Z^n : M v = 0}`` (column operations tracking U)."""
     A = [list(row) for row in M]
     U = [[int(i == j) for j in range(n)] for i in range(n)]  # columns of U: basis vectors
     col = 0
@@ -55,7 +55,7 @@ def _integer_kernel(M: list[list[int]], n: int) -> list[list[int]]:
 # -- Alexander polynomial ------------------------------------------------------------------
 def alexander_polynomial(P: Presentation, meridians: Sequence[int] | None = None,
                          multivariable: bool = False, simplify: bool = True):
-    """The Alexander polynomial by Fox calculus, normalized.
+    """Return the Alexander polynomial by Fox calculus, normalized.
 
     The Alexander matrix (Fox derivatives of the relators, pushed to the free
     abelianization) has its ``(n-1)``-minors' gcd as the polynomial; it is normalized to
@@ -167,9 +167,9 @@ def _fox_row(r, images, n) -> list[dict]:
         if x > 0:
             key = tuple(pos)
             row[g][key] = row[g].get(key, 0) + 1
-            pos = [a + b for a, b in zip(pos, images[g])]
+            pos = [a + b for a, b in zip(pos, images[g], strict=True)]
         else:
-            pos = [a - b for a, b in zip(pos, images[g])]
+            pos = [a - b for a, b in zip(pos, images[g], strict=True)]
             key = tuple(pos)
             row[g][key] = row[g].get(key, 0) - 1
     return [{e: c for e, c in d.items() if c} for d in row]
@@ -182,7 +182,7 @@ def _normalize(g, ts):
         return sympy.Integer(0)
     poly = sympy.Poly(g, *ts)
     lows = [min(m[k] for m in poly.monoms()) for k in range(len(ts))]
-    g = sympy.expand(g / sympy.Mul(*[t ** lo for t, lo in zip(ts, lows)]))
+    g = sympy.expand(g / sympy.Mul(*[t ** lo for t, lo in zip(ts, lows, strict=True)]))
     if sympy.Poly(g, *ts).LC() < 0:
         g = -g
     return g

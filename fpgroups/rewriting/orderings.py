@@ -50,7 +50,7 @@ __all__ = ["Ordering", "ShortLex", "Wreath", "CustomOrdering", "as_ordering",
 
 # -- the internal alphabet -----------------------------------------------------------------
 def letter_index(x: int) -> int:
-    """Internal index of a letter: ``+i -> 2(i-1)``, ``-i -> 2(i-1)+1``.
+    """Return the internal index of a letter: ``+i -> 2(i-1)``, ``-i -> 2(i-1)+1``.
 
     Examples
     --------
@@ -76,7 +76,7 @@ _DECODE: dict[str, int] = {}
 
 
 def encode(word: Word | Sequence[int]) -> str:
-    """A word as the internal string (one character per letter).
+    """Return a word as the internal string (one character per letter).
 
     Examples
     --------
@@ -95,7 +95,7 @@ def encode(word: Word | Sequence[int]) -> str:
 
 
 def decode(s: str) -> Word:
-    """The Word of an internal string (the string must be freely reduced)."""
+    """Return the Word of an internal string (the string must be freely reduced)."""
     dec = _DECODE
     try:
         return Word._from_reduced(tuple([dec[c] for c in s]))
@@ -168,11 +168,11 @@ class Ordering:
         raise NotImplementedError
 
     def less(self, u: Word | Sequence[int], v: Word | Sequence[int]) -> bool:
-        """True when ``u < v`` (words given as Words or letter sequences)."""
+        """Return True when ``u < v`` (words given as Words or letter sequences)."""
         return self.key(encode(u)) < self.key(encode(v))
 
     def describe(self, generators: Sequence[str] | None = None) -> str:  # pragma: no cover
-        """A short human-readable description."""
+        """Return a short human-readable description."""
         raise NotImplementedError
 
     def __repr__(self) -> str:
@@ -219,14 +219,16 @@ class ShortLex(Ordering):
         return cls(len(generators), letters)
 
     def key(self, s: str) -> tuple:
+        """Return the sort key of ``s``: its length, then its letters ranked."""
         return (len(s), s.translate(self._trans))
 
     def describe(self, generators: Sequence[str] | None = None) -> str:
+        """Return ``shortlex`` and the letters least first, e.g. ``shortlex a < A < b < B``."""
         gens = generators or [f"x{i + 1}" for i in range(self.n_generators)]
         return "shortlex " + " < ".join(_letter_name(gens, k) for k in self.letter_order)
 
     def spec(self) -> dict:
-        """A JSON-friendly description (letters as signed ints, least first)."""
+        """Return a JSON-friendly description (letters as signed ints, least first)."""
         return {"kind": "shortlex", "order": [index_letter(k) for k in self.letter_order]}
 
     def __eq__(self, other):
@@ -298,6 +300,7 @@ class Wreath(Ordering):
                                             for r, k in enumerate(idx)})
 
     def key(self, s: str) -> tuple:
+        """Return the sort key of ``s``: the top level's letters first, then the pieces."""
         return self._key(s, 0)
 
     def _key(self, s: str, depth: int) -> tuple:
@@ -317,6 +320,7 @@ class Wreath(Ordering):
         return (len(top), "".join(top).translate(self._ranks), tuple(pieces))
 
     def describe(self, generators: Sequence[str] | None = None) -> str:
+        """Return ``wreath`` and the levels lowest first, joined by ``<<``."""
         gens = generators or [f"x{i + 1}" for i in range(self.n_generators)]
         groups = []
         for lv in sorted(set(self.levels)):
@@ -326,7 +330,7 @@ class Wreath(Ordering):
         return "wreath " + " << ".join(groups)
 
     def spec(self) -> dict:
-        """A JSON-friendly description (levels per letter, letters as signed ints)."""
+        """Return a JSON-friendly description (levels per letter, letters as signed ints)."""
         return {"kind": "wreath",
                 "levels": {index_letter(k): lv for k, lv in enumerate(self.levels)},
                 "order": [index_letter(k) for k in self.shortlex.letter_order]}
@@ -360,12 +364,15 @@ class CustomOrdering(Ordering):
         self.name = name
 
     def key(self, s: str) -> Any:
+        """Return the caller's key of ``s`` decoded to a Word."""
         return self._word_key(decode(s))
 
     def describe(self, generators: Sequence[str] | None = None) -> str:
+        """Return the name given to the ordering."""
         return self.name
 
     def spec(self) -> dict:
+        """Return a JSON-friendly description (the kind and the name; the key is not kept)."""
         return {"kind": "custom", "name": self.name}
 
 

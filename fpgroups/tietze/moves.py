@@ -239,7 +239,8 @@ def eliminate_generator(P: Presentation, generator: str | int, relator: int | No
     >>> eliminate_generator(P, "a", relator=0)
     Traceback (most recent call last):
     ...
-    fpgroups.errors.TietzeError: generator 'a' occurs 2 times in relator 0 (a b a b^-1), not exactly once
+    fpgroups.errors.TietzeError: generator 'a' occurs 2 times in relator 0 (a b a b^-1),
+    not exactly once
     """
     _check_presentation(P)
     gi = P.index(generator) if isinstance(generator, str) else \
@@ -334,9 +335,9 @@ def relabel(P: Presentation, order: Sequence[int] | None = None,
     if sorted(rel_order) != list(range(nr)):
         raise TietzeError(f"relator_order must be a permutation of 0..{nr - 1}")
     fwd_images: list[Word] = [Word()] * n
-    for j, (i, s) in enumerate(zip(order, signs)):
+    for j, (i, s) in enumerate(zip(order, signs, strict=True)):
         fwd_images[i - 1] = Word._from_reduced(((j + 1) * s,))
-    bwd_images = [Word._from_reduced((i * s,)) for i, s in zip(order, signs)]
+    bwd_images = [Word._from_reduced((i * s,)) for i, s in zip(order, signs, strict=True)]
     stub = Presentation(names)
     rels = [Homomorphism(P, stub, fwd_images)._apply(P.relators[k]) for k in rel_order]
     Q = Presentation(names, rels, name=P.name)
@@ -360,7 +361,10 @@ def _check_presentation(P) -> None:
 
 
 def _index(value, what: str) -> int:
-    """An integer index (bools and floats are refused), else TietzeError naming it."""
+    """Return ``value`` as an integer index, else raise a TietzeError naming ``what``.
+
+    Bools and floats are refused.
+    """
     if isinstance(value, bool):
         raise TietzeError(f"{what} must be an integer, got {value!r}")
     try:
