@@ -162,7 +162,7 @@ def surface_group(genus: int) -> Presentation:
     return Presentation(names, [rel], name=f"surface genus {genus}")
 
 
-def triangle_group(l: int, m: int, n: int) -> Presentation:
+def triangle_group(l: int, m: int, n: int) -> Presentation:  # noqa: E741 (the conventional names of Δ(l, m, n))
     """Return the von Dyck group ``<a, b | a^l, b^m, (a b)^n>``."""
     return Presentation.parse(f"<a, b | a^{l}, b^{m}, (a b)^{n}>", name=f"D({l},{m},{n})")
 
