@@ -25,7 +25,7 @@ from .errors import (BudgetExceededError, FPGroupsError, HomomorphismError,
                      InvalidRuleError, InvalidWordError, MissingExtraError, NotProvenError,
                      ParseError, SolverError, TietzeError, UnknownExampleError,
                      UnknownGeneratorError, UnknownGroupError, UnreadableInputError,
-                     VerificationError)
+                     VerificationError, WordTooLongError, NestingTooDeepError)
 # 1: values
 from .words import Word, free_reduce
 from .presentation import Presentation
@@ -58,7 +58,7 @@ __all__ = [
     "InvalidPresentationError", "VerificationError", "TietzeError", "HomomorphismError",
     "SolverError", "NotProvenError", "BudgetExceededError", "MissingExtraError",
     "InvalidArgumentError", "InvalidOrderingError", "InvalidRuleError", "UnknownGroupError",
-    "UnknownExampleError", "UnreadableInputError",
+    "UnknownExampleError", "UnreadableInputError", "WordTooLongError", "NestingTooDeepError",
     # values
     "Word", "free_reduce", "Presentation", "Factor", "Consequence",
     # maps, interop, catalogue

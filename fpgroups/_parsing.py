@@ -29,15 +29,168 @@ from __future__ import annotations
 import re
 from collections.abc import Sequence
 
-from .errors import ParseError, UnknownGeneratorError
-from .words import Word, free_reduce
+from .errors import NestingTooDeepError, ParseError, UnknownGeneratorError, WordTooLongError
+from .words import MAX_WORD_LENGTH, Word
 
-__all__ = ["parse_presentation_text", "parse_word_text", "NAME_PATTERN", "is_valid_name"]
+__all__ = ["parse_presentation_text", "parse_word_text", "NAME_PATTERN", "is_valid_name",
+           "MAX_WORD_LENGTH", "MAX_NESTING"]
 
 NAME_PATTERN = r"[A-Za-z_][A-Za-z0-9_]*[+-]?"
 _NAME_RE = re.compile(NAME_PATTERN + r"\Z")
 _TOKEN_RE = re.compile(
     r"\s*(?:(?P<name>[A-Za-z_][A-Za-z0-9_]*)|(?P<int>\d+)|(?P<op>[<>|,=*^()\[\]+\-]))")
+
+
+# The longest word a relator or word text may expand to (letters after free reduction) is
+# MAX_WORD_LENGTH of fpgroups.words: ``<a | a^100000000>`` is 17 characters, and without a
+# bound it would ask for gigabytes.
+
+#: The deepest nesting of brackets the parser reads (it recurses once per level).
+MAX_NESTING = 200
+
+
+class _Runs:
+    """A freely reduced word as runs ``letters[i] ** counts[i]`` (the parser's values).
+
+    Powers of one letter stay one run however large the exponent, so ``a^1000000000
+    a^-1000000000 b`` reduces to ``b`` without building a billion letters; every other
+    value is bounded by :data:`MAX_WORD_LENGTH` before it is built.
+    """
+
+    __slots__ = ("letters", "counts", "length")
+
+    def __init__(self, letters=None, counts=None, length=0):
+        self.letters: list[int] = letters if letters is not None else []
+        self.counts: list[int] = counts if counts is not None else []
+        self.length = length
+
+    @classmethod
+    def of(cls, letters) -> _Runs:
+        out = cls()
+        for x in letters:
+            out.push(x, 1)
+        return out
+
+    def push(self, x: int, k: int) -> None:
+        """Append ``x^k`` (k > 0), cancelling or merging with the last run."""
+        letters, counts = self.letters, self.counts
+        while k and letters:
+            y = letters[-1]
+            if y == x:
+                counts[-1] += k
+                self.length += k
+                return
+            if y != -x:
+                break
+            c = counts[-1]
+            if c > k:
+                counts[-1] = c - k
+                self.length -= k
+                return
+            letters.pop()
+            counts.pop()
+            self.length -= c
+            k -= c
+        if k:
+            letters.append(x)
+            counts.append(k)
+            self.length += k
+
+    def extend(self, other: _Runs) -> _Runs:
+        """Append ``other`` (cancellation happens only at the junction)."""
+        o_letters, o_counts = other.letters, other.counts
+        letters, counts = self.letters, self.counts
+        j, n = 0, len(o_letters)
+        carry = o_counts[0] if n else 0        # what is left of other's run j
+        while j < n and letters:
+            x, y = o_letters[j], letters[-1]
+            if y == x:
+                counts[-1] += carry
+                self.length += carry
+                j += 1
+                carry = o_counts[j] if j < n else 0
+                break
+            if y != -x:
+                break
+            c = counts[-1]
+            if c > carry:
+                counts[-1] = c - carry
+                self.length -= carry
+                j += 1
+                carry = o_counts[j] if j < n else 0
+                break
+            letters.pop()
+            counts.pop()
+            self.length -= c
+            carry -= c
+            if carry == 0:
+                j += 1
+                carry = o_counts[j] if j < n else 0
+        if j < n:
+            letters.append(o_letters[j])
+            counts.append(carry)
+            letters.extend(o_letters[j + 1:])
+            counts.extend(o_counts[j + 1:])
+            self.length += carry + sum(o_counts[j + 1:])
+        return self
+
+    def copy(self) -> _Runs:
+        return _Runs(list(self.letters), list(self.counts), self.length)
+
+    def inverse(self) -> _Runs:
+        return _Runs([-x for x in reversed(self.letters)], self.counts[::-1], self.length)
+
+    def power(self, n: int, where) -> _Runs:
+        """Return ``self ** n`` = conj core^n conj^-1 with core cyclically reduced."""
+        if n < 0:
+            return self.inverse().power(-n, where)
+        if n == 0 or not self.letters:
+            return _Runs()
+        if n == 1:
+            return self.copy()
+        letters, counts = self.letters, self.counts
+        i, j = 0, len(letters) - 1
+        conj_l: list[int] = []
+        conj_c: list[int] = []
+        core_l, core_c = letters, counts
+        while True:
+            if i == j:                       # one run left: a power of one letter
+                core_l, core_c = [letters[i]], [counts[i]]
+                break
+            if letters[i] != -letters[j]:
+                core_l, core_c = letters[i:j + 1], counts[i:j + 1]
+                break
+            a, b = counts[i], counts[j]
+            conj_l.append(letters[i])
+            conj_c.append(min(a, b))
+            if a > b:                        # run j is used up; run i keeps a - b
+                core_l, core_c = letters[i:j], [a - b] + counts[i + 1:j]
+                break
+            if b > a:                        # run i is used up; run j keeps b - a
+                core_l, core_c = letters[i + 1:j + 1], counts[i + 1:j] + [b - a]
+                break
+            i, j = i + 1, j - 1
+        conj = _Runs(conj_l, conj_c, sum(conj_c))
+        core_len = sum(core_c)
+        if len(core_l) == 1:
+            body = _Runs([core_l[0]], [core_c[0] * n], core_c[0] * n)
+        else:
+            where(2 * conj.length + n * core_len)
+            if core_l[0] == core_l[-1]:      # x^p M x^q: the ends merge between copies
+                x, p, q = core_l[0], core_c[0], core_c[-1]
+                mid_l, mid_c = core_l[1:-1], core_c[1:-1]
+                body = _Runs([x] + (mid_l + [x]) * n,
+                             [p] + (mid_c + [p + q]) * (n - 1) + mid_c + [q], n * core_len)
+            else:
+                body = _Runs(core_l * n, core_c * n, n * core_len)
+        out = conj.copy().extend(body)
+        return out.extend(conj.inverse())
+
+    def expand(self) -> tuple[int, ...]:
+        out: list[int] = []
+        for x, k in zip(self.letters, self.counts, strict=True):
+            out.extend([x] * k)
+        return tuple(out)
 
 
 def is_valid_name(name: str) -> bool:
@@ -88,10 +241,33 @@ class _Tokens:
 
 
 class _WordParser:
-    def __init__(self, tokens: _Tokens, generators: Sequence[str]):
+    def __init__(self, tokens: _Tokens, generators: Sequence[str],
+                 max_word_length: int = MAX_WORD_LENGTH):
         self.t = tokens
         self.generators = tuple(generators)
         self.index = {g: i + 1 for i, g in enumerate(self.generators)}
+        self.max_word_length = max_word_length
+        self.depth = 0
+
+    # -- limits --------------------------------------------------------------------
+    def _bound(self, length: int, pos: int | None = None) -> None:
+        if length > self.max_word_length:
+            at = self.t.peek(-1)[2] if pos is None else pos
+            raise WordTooLongError(
+                f"the word would have {length} letters, over the limit of "
+                f"{self.max_word_length} (max_word_length)", self.t.text, at,
+                self.t.peek(-1)[1], length=length)
+
+    def _enter(self, pos: int, token: str) -> None:
+        self.depth += 1
+        if self.depth > MAX_NESTING:
+            raise NestingTooDeepError(f"brackets nested deeper than {MAX_NESTING} levels",
+                                      self.t.text, pos, token)
+
+    def letters(self, runs: _Runs) -> tuple[int, ...]:
+        """The letters of a parsed value, refused when longer than the limit."""
+        self._bound(runs.length)
+        return runs.expand()
 
     # -- names ---------------------------------------------------------------------
     def _take_name(self) -> tuple[str, int]:
@@ -104,9 +280,9 @@ class _WordParser:
             val = val + val2
         return val, pos
 
-    def _name_letters(self, name: str, pos: int) -> list[int]:
+    def _name_letters(self, name: str, pos: int) -> _Runs:
         if name in self.index:
-            return [self.index[name]]
+            return _Runs([self.index[name]], [1], 1)
         letters = []
         for ch in name:
             if ch in self.index:
@@ -115,10 +291,10 @@ class _WordParser:
                 letters.append(-self.index[ch.lower()])
             else:
                 raise UnknownGeneratorError(name, self.generators, self.t.text, pos)
-        return letters
+        return _Runs.of(letters)
 
     # -- grammar -------------------------------------------------------------------
-    def relation(self) -> list[int]:
+    def relation(self) -> _Runs:
         """Product ['=' product]: u = v gives the relator u v^-1."""
         first = self.product()
         if self.t.peek()[1] != "=":
@@ -129,14 +305,16 @@ class _WordParser:
         if (kind, val) == ("op", "="):
             raise ParseError("a relation has one '='; write u = v, v = w as two relators",
                              self.t.text, pos, val)
-        return first + [-x for x in reversed(second)]
+        return first.extend(second.inverse())
 
-    def product(self) -> list[int]:
-        out: list[int] = []
+    def product(self) -> _Runs:
+        out = _Runs()
         while True:
             kind, val, _ = self.t.peek()
             if kind == "name" or kind == "int" or (kind == "op" and val in "(["):
                 out.extend(self.factor())
+                if len(out.letters) > self.max_word_length:
+                    self._bound(out.length)
             elif kind == "op" and val == "*":
                 self.t.next()
                 kind, val, _ = self.t.peek()
@@ -146,7 +324,7 @@ class _WordParser:
                 break
         return out
 
-    def factor(self) -> list[int]:
+    def factor(self) -> _Runs:
         base = self.atom()
         while self.t.peek()[1] == "^" and self.t.peek()[0] == "op":
             self.t.next()
@@ -157,24 +335,25 @@ class _WordParser:
                 if kind2 != "int":
                     raise ParseError("expected an integer exponent", self.t.text, pos2, val2)
                 n = int(val2) * (-1 if val == "-" else 1)
-                base = _power(base, n)
+                base = base.power(n, lambda length, p=pos2: self._bound(length, p))
             elif kind == "int":
                 self.t.next()
-                base = _power(base, int(val))
+                base = base.power(int(val), lambda length, p=pos: self._bound(length, p))
             elif kind == "name" or val in "([":
                 g = self.atom()
-                base = [-x for x in reversed(g)] + base + g
+                self._bound(base.length + 2 * g.length, pos)
+                base = g.inverse().extend(base).extend(g)
             else:
                 raise self.t.error("expected an exponent after '^'")
         return base
 
-    def atom(self) -> list[int]:
+    def atom(self) -> _Runs:
         kind, val, pos = self.t.peek()
         if kind == "name":
             if val == "Comm" and self.t.peek(1)[1] == "(" and "Comm" not in self.index:
                 self.t.next()
                 self.t.next()
-                return self._commutator(")")
+                return self._commutator(")", pos)
             name, pos = self._take_name()
             return self._name_letters(name, pos)
         if kind == "int":
@@ -182,43 +361,39 @@ class _WordParser:
             if val != "1":
                 raise ParseError("only 1 (the identity) may stand as a number", self.t.text,
                                  pos, val)
-            return []
+            return _Runs()
         if kind == "op" and val == "(":
+            self._enter(pos, val)
             self.t.next()
             inner = self.product()
             self.t.expect(")", "')'")
+            self.depth -= 1
             return inner
         if kind == "op" and val == "[":
             self.t.next()
-            return self._commutator("]")
+            return self._commutator("]", pos)
         raise self.t.error("expected a generator, '1', '(' or '['")
 
-    def _commutator(self, closing: str) -> list[int]:
+    def _commutator(self, closing: str, pos: int) -> _Runs:
+        self._enter(pos, closing)
         parts = [self.product()]
         while self.t.peek()[1] == ",":
             self.t.next()
             parts.append(self.product())
         self.t.expect(closing, f"{closing!r} closing the commutator")
+        self.depth -= 1
         if len(parts) < 2:
             raise ParseError("a commutator needs at least two entries", self.t.text,
                              self.t.peek(-1)[2], closing)
         acc = parts[0]
         for v in parts[1:]:
-            acc = list(free_reduce(_inv(acc) + _inv(v) + acc + v))
+            self._bound(2 * (acc.length + v.length), pos)
+            acc = acc.inverse().extend(v.inverse()).extend(acc).extend(v)
         return acc
 
 
-def _inv(letters: list[int]) -> list[int]:
-    return [-x for x in reversed(letters)]
-
-
-def _power(letters: list[int], n: int) -> list[int]:
-    if n < 0:
-        return _inv(letters) * (-n)
-    return letters * n
-
-
-def parse_word_text(text: str, generators: Sequence[str]) -> Word:
+def parse_word_text(text: str, generators: Sequence[str],
+                    max_word_length: int = MAX_WORD_LENGTH) -> Word:
     """Parse a word (no '=') over the named generators.
 
     Raises
@@ -231,14 +406,15 @@ def parse_word_text(text: str, generators: Sequence[str]) -> Word:
     Word([1, 1, -2, -1, -1, -2, 1, 2])
     """
     tokens = _Tokens(text)
-    parser = _WordParser(tokens, generators)
-    letters = parser.product()
+    parser = _WordParser(tokens, generators, max_word_length)
+    value = parser.product()
     if tokens.peek()[0] != "end":
         raise tokens.error("unexpected token in a word")
-    return Word(letters)
+    return Word._from_reduced(parser.letters(value))
 
 
-def parse_relator_text(text: str, generators: Sequence[str]) -> Word:
+def parse_relator_text(text: str, generators: Sequence[str],
+                        max_word_length: int = MAX_WORD_LENGTH) -> Word:
     """Parse a relator or a relation ``u = v`` (giving ``u v^-1``).
 
     Examples
@@ -247,14 +423,15 @@ def parse_relator_text(text: str, generators: Sequence[str]) -> Word:
     Word([1, 2, 1, -2, -1, -2])
     """
     tokens = _Tokens(text)
-    parser = _WordParser(tokens, generators)
-    letters = parser.relation()
+    parser = _WordParser(tokens, generators, max_word_length)
+    value = parser.relation()
     if tokens.peek()[0] != "end":
         raise tokens.error("unexpected token in a relator")
-    return Word(letters)
+    return Word._from_reduced(parser.letters(value))
 
 
-def parse_presentation_text(text: str) -> tuple[tuple[str, ...], tuple[tuple[int, ...], ...]]:
+def parse_presentation_text(text: str, max_word_length: int = MAX_WORD_LENGTH
+                            ) -> tuple[tuple[str, ...], tuple[tuple[int, ...], ...]]:
     """Parse ``<gens | relators>`` into generator names and relator letter tuples.
 
     Raises
@@ -267,6 +444,7 @@ def parse_presentation_text(text: str) -> tuple[tuple[str, ...], tuple[tuple[int
     tokens = _Tokens(text)
     tokens.expect("<", "'<' opening the presentation")
     names: list[str] = []
+    seen: set[str] = set()
     kind, val, pos = tokens.peek()
     while kind == "name":
         tokens.next()
@@ -274,8 +452,9 @@ def parse_presentation_text(text: str) -> tuple[tuple[str, ...], tuple[tuple[int
         if k2 == "op" and v2 in "+-" and p2 == pos + len(val):
             tokens.next()
             val += v2
-        if val in names:
+        if val in seen:
             raise ParseError(f"generator {val!r} is listed twice", text, pos, val)
+        seen.add(val)
         names.append(val)
         kind, val, pos = tokens.peek()
         if val != ",":
@@ -287,13 +466,13 @@ def parse_presentation_text(text: str) -> tuple[tuple[str, ...], tuple[tuple[int
     relators: list[tuple[int, ...]] = []
     if val == "|":
         tokens.next()
-        parser = _WordParser(tokens, names)
+        parser = _WordParser(tokens, names, max_word_length)
         if tokens.peek()[1] != ">":
             while True:
                 start = tokens.peek()
                 if start[1] in (",", ">"):
                     raise ParseError("empty relator", text, start[2], start[1])
-                relators.append(tuple(free_reduce(parser.relation())))
+                relators.append(parser.letters(parser.relation()))
                 if tokens.peek()[1] == ",":
                     tokens.next()
                     continue

@@ -25,6 +25,8 @@ __all__ = [
     "VerificationError",
     "TietzeError",
     "InvalidArgumentError",
+    "WordTooLongError",
+    "NestingTooDeepError",
     "InvalidOrderingError",
     "InvalidRuleError",
     "UnknownGroupError",
@@ -109,6 +111,31 @@ class VerificationError(FPGroupsError):
     def __init__(self, message: str, check: str = ""):
         super().__init__(message)
         self.check = check
+
+
+class WordTooLongError(ParseError, InvalidWordError):
+    """A word would expand past the length limit (``max_word_length``, default 10^7).
+
+    Raised before the word is built, so a short text such as ``a^100000000`` cannot ask
+    for gigabytes; ``length`` is the length it would have had (after free reduction).
+    """
+
+    def __init__(self, reason: str, text: str = "", position: int = 0, token: str = "",
+                 length: int = 0):
+        super().__init__(reason, text, position, token)
+        self.length = length
+
+    def __reduce__(self):
+        return (_rebuild_too_long, (self.reason, self.text, self.position, self.token,
+                                    self.length))
+
+
+def _rebuild_too_long(reason, text, position, token, length):
+    return WordTooLongError(reason, text, position, token, length)
+
+
+class NestingTooDeepError(ParseError):
+    """Brackets are nested deeper than the parser reads (``MAX_NESTING`` levels)."""
 
 
 class InvalidArgumentError(FPGroupsError, ValueError):

@@ -21,9 +21,13 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
 
-from ._parsing import is_valid_name, parse_presentation_text, parse_relator_text, parse_word_text
+from ._parsing import (MAX_WORD_LENGTH, is_valid_name, parse_presentation_text, parse_relator_text,
+                       parse_word_text)
 from .errors import InvalidPresentationError, InvalidWordError, UnknownGeneratorError
 from .words import Word
+
+#: The most generators ``Presentation.free`` and the GAP reader's ``FreeGroup(n)`` build.
+MAX_GENERATORS = 10**6
 
 __all__ = ["Presentation", "WordInput"]
 
@@ -101,20 +105,32 @@ class Presentation:
 
     # -- construction ---------------------------------------------------------------
     @classmethod
-    def parse(cls, text: str, name: str | None = None) -> Presentation:
+    def parse(cls, text: str, name: str | None = None, *,
+              max_word_length: int = MAX_WORD_LENGTH) -> Presentation:
         """Parse ``<a, b | r1, r2>`` (relators, relations ``u = v``, powers, commutators).
+
+        Parameters
+        ----------
+        text : str
+        name : str, optional
+        max_word_length : int
+            Refuse a relator that would expand to more letters than this, before building
+            it (default 10^7): exponents are reduced where they cancel, so ``a^1000000000
+            a^-1000000000 b`` is ``b``, but ``a^100000000`` is refused.
 
         Raises
         ------
         ParseError
-            Names the position and the offending token.
+            Names the position and the offending token (:class:`~fpgroups.WordTooLongError`
+            over the length limit, :class:`~fpgroups.NestingTooDeepError` past 200 levels of
+            brackets).
 
         Examples
         --------
         >>> Presentation.parse("<u12, u13p | [u12, u13p]^2>").relators[0]
         Word([-1, -2, 1, 2, -1, -2, 1, 2])
         """
-        gens, rels = parse_presentation_text(text)
+        gens, rels = parse_presentation_text(text, max_word_length)
         return cls(gens, [Word._from_reduced(r) for r in rels], name=name)
 
     @classmethod
@@ -126,6 +142,9 @@ class Presentation:
         >>> str(Presentation.free(2))
         '<a, b>'
         """
+        if isinstance(n, bool) or not isinstance(n, int) or not 0 <= n <= MAX_GENERATORS:
+            raise InvalidPresentationError(f"the rank of a free group must be an integer in "
+                                           f"0..{MAX_GENERATORS} (MAX_GENERATORS), got {n!r}")
         if names is None:
             names = [chr(ord("a") + i) for i in range(n)] if n <= 26 else \
                 [f"x{i + 1}" for i in range(n)]

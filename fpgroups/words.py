@@ -26,7 +26,10 @@ import array
 from collections.abc import Iterable, Iterator
 from typing import Union, overload
 
-from .errors import InvalidWordError
+from .errors import InvalidWordError, WordTooLongError
+
+#: The longest word built by ``**`` or parsed from text (letters after free reduction).
+MAX_WORD_LENGTH = 10**7
 
 __all__ = ["Word", "free_reduce", "WordLike"]
 
@@ -308,6 +311,11 @@ class Word:
             return self
         conj, core = self.cyclic_decomposition()
         # w = conj core conj^-1 with core cyclically reduced, so core^n needs no reduction
+        length = 2 * len(conj._letters) + n * len(core._letters)
+        if length > MAX_WORD_LENGTH:
+            raise WordTooLongError(f"w ** {n} would have {length} letters, over the limit of "
+                                   f"{MAX_WORD_LENGTH} (fpgroups.words.MAX_WORD_LENGTH)",
+                                   length=length)
         body = core._letters * n
         return Word._from_reduced(conj._letters + body + conj.inverse()._letters)
 

@@ -17,7 +17,7 @@ import re
 
 from .._parsing import parse_relator_text
 from ..errors import ParseError
-from ..presentation import Presentation
+from ..presentation import MAX_GENERATORS, Presentation
 from ..words import Word
 
 __all__ = ['to_gap', 'from_gap']
@@ -304,6 +304,9 @@ def _free_group_names(args: str, text: str, offset: int) -> tuple[str, ...]:
     parts = [t.strip() for _, t in _split(args, ",")]
     if len(parts) == 1 and parts[0].startswith("[") and parts[0].endswith("]"):
         parts = [t.strip() for _, t in _split(parts[0][1:-1], ",")]
+    if parts and parts[0].isdigit() and int(parts[0]) > MAX_GENERATORS:
+        raise ParseError(f"FreeGroup({parts[0]}) has more than {MAX_GENERATORS} generators "
+                         "(MAX_GENERATORS)", text, offset, parts[0])
     if len(parts) == 1 and parts[0].isdigit():
         return tuple(f"f{i + 1}" for i in range(int(parts[0])))
     if len(parts) == 2 and parts[0].isdigit() and re.fullmatch(r'"[^"]*"', parts[1]):

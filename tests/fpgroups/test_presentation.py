@@ -199,3 +199,58 @@ def test_errors_share_one_root():
     for exc in (ParseError, UnknownGeneratorError, InvalidWordError, InvalidPresentationError,
                 fg.VerificationError, fg.TietzeError, fg.HomomorphismError, fg.SolverError):
         assert issubclass(exc, fg.FPGroupsError)
+
+
+# -- inputs that expand (issue 13.11-12): bounded before they are built ----------------------
+@pytest.mark.parametrize("text", [
+    "<a | a^100000000>", "<a, b | (((a b^2)^1000)^1000)^1000>", "<a | a^99999999999>",
+    "<a, b | [a" + ", b" * 31 + "]>", "<a, b | (a b)^6000000>",
+])
+def test_texts_that_expand_past_the_limit_are_refused_before_they_are_built(text):
+    with pytest.raises(fg.WordTooLongError) as info:
+        fg.Presentation.parse(text)
+    assert info.value.length > 10**7 and isinstance(info.value, fg.ParseError)
+
+
+def test_exponents_cancel_without_being_expanded():
+    P = fg.Presentation.parse("<a, b | a^1000000000 a^-1000000000 b, "
+                              "(b a b^-1)^1000000000 b a^-1000000000 b^-1 a>")
+    assert P.relators == (P.word("b"), P.word("a"))
+    assert len(fg.Presentation.parse("<a | a^9999999>").relators[0]) == 9_999_999
+
+
+def test_the_length_limit_is_a_parameter():
+    with pytest.raises(fg.WordTooLongError, match="limit of 10"):
+        fg.Presentation.parse("<a | a^11>", max_word_length=10)
+    assert len(fg.Presentation.parse("<a | a^10>", max_word_length=10).relators[0]) == 10
+
+
+def test_word_powers_are_bounded():
+    with pytest.raises(fg.WordTooLongError):
+        fg.Word([1, 2]) ** 10**12
+    assert len(fg.Word([1, 2]) ** 1000) == 2000
+
+
+def test_deep_nesting_is_a_typed_error_not_a_recursion_error():
+    for opener, closer in (("(", ")"), ("[a, ", "]")):
+        deep = "<a | " + opener * 1000 + "a" + closer * 1000 + ">"
+        with pytest.raises(fg.NestingTooDeepError):
+            fg.Presentation.parse(deep)
+    assert fg.Presentation.parse("<a | " + "(" * 150 + "a" + ")" * 150 + ">").relators[0] \
+        == fg.Word([1])
+
+
+def test_many_generators_parse_in_linear_time():
+    import time
+    names = ", ".join(f"x{i}" for i in range(20_000))
+    t = time.perf_counter()
+    assert fg.Presentation.parse(f"<{names}>").n_generators == 20_000
+    assert time.perf_counter() - t < 5.0       # was 8 s: a list membership test per name
+    with pytest.raises(fg.ParseError, match="listed twice"):
+        fg.Presentation.parse("<a, b, a>")
+
+
+@pytest.mark.parametrize("n", [-1, 10**9, 2.5, True, "3"])
+def test_free_group_rank_is_checked(n):
+    with pytest.raises(fg.InvalidPresentationError):
+        fg.Presentation.free(n)
