@@ -18,7 +18,8 @@ from fpgroups.errors import PlanningError  # noqa: E402
 from planning import grid_graph, homotopy_classes, joint_grid_graph, scenarios  # noqa: E402
 from planning.braids import (braid_distinct_pairs, loop_braid,  # noqa: E402
                              same_class_by_braids)
-from _support.planning_toys import baseline_robots, validate_path  # noqa: E402
+from _support.planning_toys import baseline_robots  # noqa: E402
+from planning.testing import validate_path  # noqa: E402
 
 
 @pytest.fixture(scope="module")

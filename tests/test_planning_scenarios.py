@@ -13,7 +13,7 @@ import fpgroups as fg  # noqa: E402
 from planning import scenarios, shorten  # noqa: E402
 from planning.classes import abelian_key_matrix  # noqa: E402
 from planning.cli import main  # noqa: E402
-from _support.planning_toys import validate_path  # noqa: E402
+from planning.testing import validate_path  # noqa: E402
 
 
 @pytest.fixture(scope="module")

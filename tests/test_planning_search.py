@@ -18,7 +18,8 @@ from planning import (ClassesMayRepeatWarning, PlanningError, UnreachableError, 
                       homotopy_classes, iter_homotopy_classes, shortest_loops,
                       shortest_path_in_class)
 from planning.classes import ClassTable
-from _support.planning_toys import DiskRaySpace, baseline_classes, baseline_graph, validate_path
+from _support.planning_toys import DiskRaySpace, baseline_classes, baseline_graph
+from planning.testing import validate_path
 
 ONE = DiskRaySpace([((3.5, 3.5), 1.2)])
 TWO = DiskRaySpace([((3.0, 3.0), 1.0), ((7.0, 4.0), 1.0)])

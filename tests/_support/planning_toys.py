@@ -67,26 +67,6 @@ class DiskRaySpace:
         return Word(letters.tolist())
 
 
-def validate_path(graph, space, path, start, goal):
-    """Assert the properties every returned path must have; return its recomputed cost."""
-    nodes = list(path.nodes)
-    assert nodes[0] == start and nodes[-1] == goal
-    cost = 0.0
-    if hasattr(graph, "arc"):
-        for u, v in zip(nodes, nodes[1:]):
-            cost += graph.weights[graph.arc(u, v)]
-    else:  # joint graph
-        for u, v in zip(nodes, nodes[1:]):
-            src, heads, w, _ = graph.expand(np.array([u]))
-            hit = np.flatnonzero(heads == v)
-            assert hit.size == 1, f"{v} is not a joint neighbour of {u}"
-            cost += w[hit[0]]
-    assert abs(cost - path.cost) <= 1e-9 * max(1.0, cost)
-    assert np.array_equal(path.points, graph.points(nodes))
-    assert space.word(path.points) == path.word
-    return cost
-
-
 def baseline_graph(graph, space):
     """The straightforward graph: a networkx DiGraph with a 'word' tuple on every arc."""
     import networkx as nx
