@@ -1,10 +1,17 @@
-"""Hypothesis strategies shared by the tests."""
+"""Hypothesis strategies shared by the tests: thin wrappers of :mod:`fpgroups.testing`.
+
+The kit is the one implementation; these keep the names and signatures the test files
+use (``words(n_generators, max_size)``, ``presentations(max_generators, ...)``).
+"""
 
 from __future__ import annotations
 
 from hypothesis import strategies as st
 
-from fpgroups import Presentation, Word
+from fpgroups import testing as fg_testing
+from fpgroups.testing import tietze_chains, trivial_words  # noqa: F401  (re-exported)
+
+names = fg_testing.generator_names
 
 
 def letters(n_generators: int = 3, max_size: int = 40):
@@ -15,20 +22,11 @@ def letters(n_generators: int = 3, max_size: int = 40):
 
 
 def words(n_generators: int = 3, max_size: int = 40):
-    """Freely reduced Words on n generators."""
-    return letters(n_generators, max_size).map(Word)
+    """Freely reduced Words on n generators (:func:`fpgroups.testing.words`)."""
+    return fg_testing.words(n_generators, max_size)
 
 
-_first = "abcdefghijklmnopqrstuvwxyz"
-names = st.builds(lambda head, tail, sign: head + tail + sign,
-                  st.sampled_from(list(_first + "_")),
-                  st.text(alphabet=_first + "0123456789_", max_size=4),
-                  st.sampled_from(["", "", "", "+", "-"]))
-
-
-@st.composite
-def presentations(draw, max_generators: int = 4, max_relators: int = 4, max_length: int = 12):
-    """Random presentations with multi-letter (and +/- suffixed) generator names."""
-    gens = draw(st.lists(names, min_size=1, max_size=max_generators, unique=True))
-    rels = draw(st.lists(words(len(gens), max_length), max_size=max_relators))
-    return Presentation(gens, rels)
+def presentations(max_generators: int = 4, max_relators: int = 4, max_length: int = 12):
+    """Random presentations with multi-letter (and +/- suffixed) generator names
+    (:func:`fpgroups.testing.random_presentations`)."""
+    return fg_testing.random_presentations(max_generators, max_relators, max_length)
