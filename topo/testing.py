@@ -73,19 +73,21 @@ def points(space, bounds=None, *, tries: int = 20) -> st.SearchStrategy[np.ndarr
 
 
 @st.composite
-def closed_paths(draw, space, max_vertices: int = 6, *, base=None, bounds=None,
-                 tries: int = 20) -> np.ndarray:
+def closed_paths(draw, space, max_vertices: int = 6, *, min_vertices: int = 2, base=None,
+                 bounds=None, tries: int = 20) -> np.ndarray:
     """Closed polylines (loops) in the free part of ``space``.
 
     Vertices are drawn one by one, each free and joined to the previous one by a free
     segment; the path then backs up until the segment home to the base point is free
-    (the first segment's reverse always is), so every result is a loop of free segments.
+    (at worst to the constant loop), so every result is a loop of free segments.
 
     Parameters
     ----------
     space : a topo space
-    max_vertices : int
-        At most this many vertices besides the base point (0: the constant loop).
+    max_vertices, min_vertices : int
+        Vertices drawn besides the base point (``min_vertices=0`` allows the constant
+        loop). Fewer remain when no free vertex is found in ``tries`` draws or when the
+        path backs up to close.
     base : array, optional
         A fixed base point (must be free); default a drawn free point.
     bounds : (low, high), optional
@@ -125,7 +127,8 @@ def closed_paths(draw, space, max_vertices: int = 6, *, base=None, bounds=None,
         if not space.free_points(start[None])[0]:
             raise ValueError(f"the base point {start.tolist()} is not a free point of {space!r}")
     path = [start]
-    for _ in range(draw(st.integers(0, max_vertices), label="vertices")):
+    for _ in range(draw(st.integers(min_vertices, max(min_vertices, max_vertices)),
+                        label="vertices")):
         for _attempt in range(tries):
             q = _coordinates(draw, shape, low, high)
             if space.free_points(q[None])[0] and space.free_segments(path[-1][None], q[None])[0]:
@@ -133,8 +136,9 @@ def closed_paths(draw, space, max_vertices: int = 6, *, base=None, bounds=None,
                 break
         else:
             break
-    # back up until the way home is free; path[1] -> start reverses a free segment
-    while len(path) > 2 and not space.free_segments(path[-1][None], start[None])[0]:
+    # back up until the way home is free (down to the constant loop: free_segments need
+    # not be symmetric in floating point, so path[1] -> start is checked too)
+    while len(path) > 1 and not space.free_segments(path[-1][None], start[None])[0]:
         path.pop()
     path.append(start.copy())
     return np.stack(path)
