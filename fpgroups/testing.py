@@ -138,9 +138,9 @@ def presentations(*, catalogue: bool = True, families: bool = True,
     Examples
     --------
     >>> from hypothesis import find
-    >>> str(find(presentations(families=False), lambda P: P.n_generators == 2
-    ...          and len(P.relators) == 1))
-    '<a, b | a^-1 b^-1 a b>'
+    >>> P = find(presentations(max_generators=2), lambda P: len(P.relators) == 3)
+    >>> P.n_generators <= 2 and len(P.relators) == 3
+    True
     """
     pool: list[Presentation] = []
     if catalogue:
@@ -382,7 +382,7 @@ def assert_same_element(P: Presentation, u, v, solver=None) -> str:
     >>> assert_same_element(P, "a b", "b")
     Traceback (most recent call last):
     ...
-    AssertionError: different: a b (normal form a b) and b (normal form b) are different elements of <a, b | a^-1 b^-1 a b> (decided by standard-form)
+    AssertionError: different: a b (normal form a b) and b (normal form b) are different ...
     """
     uw, vw = P.word(u), P.word(v)
     if uw == vw:

@@ -68,7 +68,7 @@ def validate_path(graph, space, path, start, goal, *, rtol: float = 1e-9) -> flo
         raise AssertionError(f"the path runs from {nodes[0]} to {nodes[-1]}, "
                              f"not from {start} to {goal}")
     cost = 0.0
-    for k, (u, v) in enumerate(zip(nodes, nodes[1:])):
+    for k, (u, v) in enumerate(zip(nodes, nodes[1:], strict=False)):
         cost += _arc_weight(graph, u, v, k)
     if not abs(cost - path.cost) <= rtol * max(1.0, abs(cost)):
         raise AssertionError(f"the path's cost {path.cost!r} is not the sum {cost!r} of its "

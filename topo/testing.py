@@ -211,7 +211,7 @@ def _box(space, bounds):
 def _coordinates(draw, shape, low, high) -> np.ndarray:
     flat = [draw(st.floats(float(lo), float(hi), allow_nan=False, allow_infinity=False,
                            allow_subnormal=False))
-            for lo, hi in zip(low.ravel(), high.ravel())]
+            for lo, hi in zip(low.ravel(), high.ravel(), strict=True)]
     return np.array(flat, dtype=float).reshape(shape)
 
 

@@ -27,6 +27,5 @@ def words(n_generators: int = 3, max_size: int = 40):
 
 
 def presentations(max_generators: int = 4, max_relators: int = 4, max_length: int = 12):
-    """Random presentations with multi-letter (and +/- suffixed) generator names
-    (:func:`fpgroups.testing.random_presentations`)."""
+    """Random presentations with multi-letter names (the kit's ``random_presentations``)."""
     return fg_testing.random_presentations(max_generators, max_relators, max_length)

@@ -1,5 +1,8 @@
-"""The property-testing kit ``fpgroups.testing``: every strategy keeps its contract, and
-each assertion passes only on a proof and fails with a message that says why."""
+"""The property-testing kit ``fpgroups.testing``.
+
+Every strategy keeps its contract, and each assertion passes only on a proof and fails
+with a message that says why.
+"""
 
 from __future__ import annotations
 

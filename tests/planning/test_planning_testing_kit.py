@@ -1,5 +1,8 @@
-"""``planning.testing.validate_path``: it accepts the planner's answers, and each way a path
-can be wrong (ends, arcs, cost, points, collisions, word) fails with a message naming it."""
+"""``planning.testing.validate_path``, the kit's validator of planning results.
+
+It accepts the planner's answers, and each way a path can be wrong (ends, arcs, cost,
+points, collisions, word) fails with a message naming it.
+"""
 
 from __future__ import annotations
 
