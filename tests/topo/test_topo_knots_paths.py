@@ -251,7 +251,7 @@ def test_trefoil_dehn_presentation_is_recognized_as_t23():
 
 
 def test_torus_knot_demo_runs():
-    root = Path(__file__).resolve().parents[1]
+    root = Path(__file__).resolve().parents[2]
     try:
         out = subprocess.run([sys.executable, "-m", "planning", "demo", "torus-knot", "--k", "3"],
                              cwd=root, capture_output=True, text=True, timeout=60)
