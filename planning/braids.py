@@ -3,9 +3,9 @@
 Two motions of N point robots in the plane with the same ends are homotopic iff the
 loop ``a`` followed by ``b`` reversed is contractible in the ordered configuration
 space, whose fundamental group is the pure braid group P_N, a subgroup of B_N. The braid
-of that loop is read from the motion itself (:func:`topo.braids.motion_braid`: x-order
-swaps, signed by which robot is lower) and decided exactly by Artin's faithful action
-of B_N on the free group F_N (:func:`topo.braids.braid_is_trivial`). Nothing here uses
+of that loop is read from the motion itself (:func:`topo.coordination.braids.motion_braid`:
+x-order swaps, signed by which robot is lower) and decided exactly by Artin's faithful action
+of B_N on the free group F_N (:func:`fpgroups.braids.braid_is_trivial`). Nothing here uses
 the surfaces U_{m,p/sigma}, the words of the paths, the presentation or a rewriting
 system: it is a proof of distinctness (or sameness) independent of the Knuth-Bendix
 certificate that :mod:`planning.classes` relies on.
@@ -56,7 +56,7 @@ def loop_braid(a, b, attempts: int = 8) -> list[int]:
         If the ends differ, robots collide, or no offset puts the loop in general
         position within ``attempts`` tries.
     """
-    from topo.braids import motion_braid
+    from topo.coordination.braids import motion_braid
     from topo.errors import GeometryError
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
     if a.ndim != 3 or a.shape[1:] != b.shape[1:] or a.shape[2] != 2:
@@ -85,7 +85,7 @@ def loop_braid(a, b, attempts: int = 8) -> list[int]:
 
 def same_class_by_braids(a, b) -> bool:
     """True iff motions ``a`` and ``b`` (same ends) are homotopic, decided by braids."""
-    from topo.braids import braid_is_trivial
+    from fpgroups.braids import braid_is_trivial
     return braid_is_trivial(loop_braid(a, b), np.asarray(a).shape[1])
 
 

@@ -1,6 +1,6 @@
 """Three robots: the paper's five classes, and classes proven distinct by braids.
 
-Braids (planning.braids over topo.braids: Artin's faithful action of B_3 on F_3) decide
+Braids (planning.braids over fpgroups.braids: Artin's faithful action of B_3 on F_3) decide
 homotopy from the motions alone, independently of the surfaces, the words and the
 Knuth-Bendix certificate that the search relies on.
 """
@@ -100,7 +100,7 @@ def test_braids_agree_with_the_solver(robots, row_paths):
 
 
 def test_loop_braid_is_a_pure_braid(row_paths):
-    from topo.braids import braid_permutation
+    from fpgroups.braids import braid_permutation
     b = loop_braid(row_paths[1].points, row_paths[2].points)
     assert b and braid_permutation(b, 3) == (0, 1, 2)
 

@@ -1,22 +1,22 @@
 """topo: group presentations and path words from geometry.
 
 Planar obstacles, unlinked tori, knot and link complements, and the coordination space
-of N robots (see DESIGN.md). Each space has ``.presentation`` (an
-:class:`fpgroups.Presentation`), ``.word(path)``, the vectorized
-``.segment_words(starts, ends)`` (CSR arrays of letters), ``.free_points`` and
-``.free_segments``.
+of N robots (see DESIGN.md). Each space fulfils the :class:`~topo.space.Space` contract:
+``.presentation`` (an :class:`fpgroups.Presentation`), ``.obstacles``, ``.word(path)``,
+the vectorized ``.segment_words(starts, ends)`` (CSR arrays of letters),
+``.free_points`` and ``.free_segments``.
+
+Layout: :mod:`topo.space` (the contract and the shared base), :mod:`topo.errors`,
+:mod:`topo.planar`, :mod:`topo.tori`, :mod:`topo.knots` (link and spatial-graph
+complements), :mod:`topo.coordination` (N robots), :mod:`topo.knot_catalogue`,
+:mod:`topo.interop`.
 """
 
-from .coordination import CoordinationSpace
+from .space import Space, SpaceBase
 from .planar import PlanarSpace
 from .tori import TorusSpace
+from .knots import LinkComplement
+from .coordination import CoordinationSpace
 
-__all__ = ["PlanarSpace", "TorusSpace", "CoordinationSpace"]
-
-
-def __getattr__(name):
-    # topo.knots is written separately; load LinkComplement from it on first use
-    if name == "LinkComplement":
-        from .knots import LinkComplement
-        return LinkComplement
-    raise AttributeError(f"module 'topo' has no attribute {name!r}")
+__all__ = ["Space", "SpaceBase", "PlanarSpace", "TorusSpace", "LinkComplement",
+           "CoordinationSpace"]

@@ -1,4 +1,7 @@
-"""Compressed-sparse-row letter lists: segment k's letters are ``letters[offsets[k]:offsets[k+1]]``."""
+"""Compressed-sparse-row letter lists.
+
+Segment k's letters are ``letters[offsets[k]:offsets[k+1]]``.
+"""
 
 from __future__ import annotations
 
@@ -7,6 +10,8 @@ from collections.abc import Sequence
 import numpy as np
 
 from fpgroups import Word
+
+from .errors import InvalidPathError
 
 __all__ = ["build_csr", "csr_word", "as_segments"]
 
@@ -37,14 +42,13 @@ def csr_word(offsets: np.ndarray, letters: np.ndarray) -> Word:
 
 def as_segments(starts, ends, tail: tuple[int, ...], what: str
                 ) -> tuple[np.ndarray, np.ndarray]:
-    """Validate two arrays of shape ``(m, *tail)`` as float64 (raises GeometryError)."""
-    from .errors import GeometryError
+    """Validate two arrays of shape ``(m, *tail)`` as float64 (raises InvalidPathError)."""
     a = np.asarray(starts, dtype=float)
     b = np.asarray(ends, dtype=float)
     if a.shape != b.shape or a.ndim != 1 + len(tail) or a.shape[1:] != tail:
-        raise GeometryError(
+        raise InvalidPathError(
             f"{what}: starts and ends must both have shape (m, {', '.join(map(str, tail))}); "
             f"got {a.shape} and {b.shape}")
     if not (np.isfinite(a).all() and np.isfinite(b).all()):
-        raise GeometryError(f"{what}: coordinates must be finite")
+        raise InvalidPathError(f"{what}: coordinates must be finite")
     return a, b

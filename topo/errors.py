@@ -1,7 +1,21 @@
 """Exceptions raised by topo.
 
 All derive from :class:`TopoError`, itself a :class:`fpgroups.errors.FPGroupsError`, so
-callers can catch one root type. They carry the offending index or obstacle as attributes.
+callers can catch one root type. The leaves are named for the outcome and carry the
+offending index or obstacle as attributes::
+
+    TopoError
+    ├── GeometryError (ValueError)          bad geometry: catch this for any of the below
+    │   ├── InvalidObstacleError            obstacles that cannot be built as given
+    │   ├── InvalidPathError                a path or points of the wrong shape or position
+    │   └── IrregularProjectionError        a link diagram that is not regular
+    ├── ObstacleCollisionError (ValueError) a path enters an obstacle
+    │   └── RobotCollisionError             two robots of a joint path meet
+    ├── NotALinkError (TypeError)           a link-only operation on a spatial graph
+    ├── UnknownCatalogueEntryError (KeyError)
+    └── DerivationMismatchError             two independent derivations disagree (a bug)
+
+A missing optional dependency raises :class:`fpgroups.errors.MissingExtraError`.
 
 Examples
 --------
@@ -17,9 +31,13 @@ Examples
 
 from __future__ import annotations
 
+import numpy as np
+
 from fpgroups.errors import FPGroupsError
 
-__all__ = ["TopoError", "GeometryError", "ObstacleCollisionError", "RobotCollisionError"]
+__all__ = ["TopoError", "GeometryError", "InvalidObstacleError", "InvalidPathError",
+           "IrregularProjectionError", "ObstacleCollisionError", "RobotCollisionError",
+           "NotALinkError", "UnknownCatalogueEntryError", "DerivationMismatchError"]
 
 
 class TopoError(FPGroupsError):
@@ -28,6 +46,37 @@ class TopoError(FPGroupsError):
 
 class GeometryError(TopoError, ValueError):
     """Obstacles, rays, surfaces or paths were given in an invalid shape or position."""
+
+
+class InvalidObstacleError(GeometryError):
+    """Obstacles cannot be built as given: malformed polygons, disks, tori, slabs, link
+    components or graph edges; obstacles that meet; a representative point, ray direction
+    or tube radius that does not fit them; a robot count below 2."""
+
+
+class InvalidPathError(GeometryError):
+    """A path, point or segment array has the wrong shape or non-finite coordinates, or is
+    not in the general position an operation needs."""
+
+
+class IrregularProjectionError(GeometryError):
+    """The diagram in this projection direction is not regular.
+
+    Attributes
+    ----------
+    direction : numpy.ndarray or None
+        The viewing direction that was rejected.
+    reason : str
+        Why (names the segments involved, 0-based global segment indices).
+    """
+
+    def __init__(self, reason: str, direction=None):
+        super().__init__(f"irregular projection: {reason}")
+        self.reason = reason
+        self.direction = None if direction is None else np.array(direction, dtype=float)
+
+    def __reduce__(self):
+        return type(self), (self.reason, self.direction)
 
 
 class ObstacleCollisionError(TopoError, ValueError):
@@ -46,6 +95,44 @@ class ObstacleCollisionError(TopoError, ValueError):
         self.segment = segment
         self.obstacle = obstacle
 
+    def __reduce__(self):
+        return type(self), (str(self), self.segment, self.obstacle)
+
 
 class RobotCollisionError(ObstacleCollisionError):
     """Two robots of a joint path coincide (the coordination space's obstacles)."""
+
+
+class NotALinkError(TopoError, TypeError):
+    """An operation defined for link complements was asked of a spatial-graph complement."""
+
+
+class UnknownCatalogueEntryError(TopoError, KeyError):
+    """A name that :mod:`topo.knot_catalogue` does not have.
+
+    Attributes
+    ----------
+    name : str
+    known : tuple of str
+        The names it has.
+    what : str
+        What was looked up ("catalogue entry", "spatial graph").
+    """
+
+    def __init__(self, name: str, known=(), what: str = "catalogue entry"):
+        self.name = name
+        self.known = tuple(known)
+        self.what = what
+        super().__init__(f"unknown {what} {name!r}; known: {', '.join(self.known)}")
+
+    def __str__(self) -> str:   # KeyError would quote the message
+        return str(self.args[0])
+
+    def __reduce__(self):
+        return type(self), (self.name, self.known, self.what)
+
+
+class DerivationMismatchError(TopoError):
+    """Two independent derivations of the same object disagree (the crossing relator from
+    the planar map and from the path-word code, a vertex loop that should be freely
+    trivial, a generator loop's word): a convention or geometry bug, worth reporting."""

@@ -1,6 +1,6 @@
 """Obstacles and paths in and out: knots from a PD code or 3-D points, paths to numpy/CSV.
 
-- :func:`link_from_points`: a :class:`~topo.knots.LinkComplement` from closed 3-D polygons
+- :func:`link_from_points`: a :class:`~topo.LinkComplement` from closed 3-D polygons
   given as arrays, nested lists, or a CSV file with columns ``x, y, z`` and an optional
   ``component``.
 - :func:`polygons_from_pd` / :func:`link_from_pd`: a knot or link from a planar-diagram
@@ -37,7 +37,8 @@ import numpy as np
 
 from fpgroups.errors import MissingExtraError
 
-from .errors import GeometryError
+from .errors import InvalidObstacleError, InvalidPathError
+from .knots.complement import LinkComplement
 
 __all__ = ["link_from_points", "link_from_pd", "polygons_from_pd", "read_polygons_csv",
            "save_path", "load_path"]
@@ -62,10 +63,9 @@ def link_from_points(points: Union[PathLike, np.ndarray, Sequence], **options):
 
     Raises
     ------
-    GeometryError
+    InvalidObstacleError
         Points that are not (n, 3) with n >= 3 per component, or non-finite values.
     """
-    from .knots import LinkComplement
     if isinstance(points, (str, Path)):
         components = read_polygons_csv(points)
     else:
@@ -86,7 +86,7 @@ def read_polygons_csv(source: Union[PathLike, io.TextIOBase]) -> list[np.ndarray
 
     Raises
     ------
-    GeometryError
+    InvalidObstacleError
         Missing columns (the message names them) or a value that is not a number (row
         and column named).
     """
@@ -95,8 +95,9 @@ def read_polygons_csv(source: Union[PathLike, io.TextIOBase]) -> list[np.ndarray
     header = [h.strip().lower() for h in (csv.DictReader(io.StringIO(text)).fieldnames or [])]
     missing = [c for c in ("x", "y", "z") if c not in header]
     if missing:
-        raise GeometryError(f"polygon CSV needs columns x, y, z (missing {', '.join(missing)};"
-                            f" found {', '.join(header) or 'no header'})")
+        raise InvalidObstacleError(
+            f"polygon CSV needs columns x, y, z (missing {', '.join(missing)}; found "
+            f"{', '.join(header) or 'no header'})")
     groups: dict[str, list] = {}
     for n, row in enumerate(rows, start=2):
         row = {k.strip().lower(): v for k, v in row.items() if k is not None}
@@ -104,8 +105,8 @@ def read_polygons_csv(source: Union[PathLike, io.TextIOBase]) -> list[np.ndarray
             xyz = [float(row[c]) for c in ("x", "y", "z")]
         except (TypeError, ValueError):
             bad = next(c for c in ("x", "y", "z") if not _is_float(row.get(c)))
-            raise GeometryError(f"polygon CSV row {n}, column {bad}: {row.get(bad)!r} is not "
-                                "a number") from None
+            raise InvalidObstacleError(f"polygon CSV row {n}, column {bad}: {row.get(bad)!r} "
+                                       "is not a number") from None
         groups.setdefault(str(row.get("component", "0")).strip(), []).append(xyz)
     return [np.array(v) for v in groups.values()]
 
@@ -132,7 +133,7 @@ def polygons_from_pd(pd: Any, height: float = 0.3, size: float = 8.0) -> list[np
     ------
     MissingExtraError
         If spherogram (the ``knots`` extra) is not installed.
-    GeometryError
+    InvalidObstacleError
         If the code is not a PD code spherogram accepts.
     """
     try:
@@ -145,16 +146,16 @@ def polygons_from_pd(pd: Any, height: float = 0.3, size: float = 8.0) -> list[np
         try:
             pd = ast.literal_eval(pd.strip())
         except (ValueError, SyntaxError):
-            raise GeometryError(f"not a PD code: {pd!r} (write it like "
-                                "[(1, 5, 2, 4), (3, 1, 4, 6), (5, 3, 6, 2)])") from None
+            raise InvalidObstacleError(f"not a PD code: {pd!r} (write it like "
+                                       "[(1, 5, 2, 4), (3, 1, 4, 6), (5, 3, 6, 2)])") from None
     try:
         link = pd if isinstance(pd, spherogram.Link) else spherogram.Link(
             [tuple(int(i) for i in c) for c in pd])
     except Exception as e:  # spherogram raises bare exceptions on malformed codes
-        raise GeometryError(f"spherogram rejects the PD code {pd!r}: {e}") from None
+        raise InvalidObstacleError(f"spherogram rejects the PD code {pd!r}: {e}") from None
     if len(link.crossings) == 0:
-        raise GeometryError("the PD code has no crossings (use link_from_points for an "
-                            "unknot or unlink)")
+        raise InvalidObstacleError("the PD code has no crossings (use link_from_points for an "
+                                   "unknot or unlink)")
     positions, arrows, crossings = OrthogonalLinkDiagram(link).plink_data()
     return _lift(np.array(positions, float), arrows, crossings, height, size)
 
@@ -167,7 +168,6 @@ def link_from_pd(pd: Any, height: float = 0.3, size: float = 8.0, **options):
     MissingExtraError
         If spherogram (the ``knots`` extra) is not installed.
     """
-    from .knots import LinkComplement
     return LinkComplement.from_polygons(polygons_from_pd(pd, height, size), **options)
 
 
@@ -187,7 +187,7 @@ def save_path(path: Any, file: PathLike) -> Path:
     """
     pts = np.asarray(getattr(path, "points", path), dtype=float)
     if pts.ndim not in (2, 3) or pts.shape[0] < 1:
-        raise GeometryError(f"a path is (T, d) or (T, N, 2) points, got shape {pts.shape}")
+        raise InvalidPathError(f"a path is (T, d) or (T, N, 2) points, got shape {pts.shape}")
     file = Path(file)
     if file.suffix == ".npy":
         np.save(file, pts)
@@ -209,7 +209,7 @@ def load_path(file: PathLike) -> np.ndarray:
 
     Raises
     ------
-    GeometryError
+    InvalidPathError
         If the file has no rows or a header that is neither ``x, y[, z]`` nor
         ``x1, y1, x2, y2, ...``.
     """
@@ -221,13 +221,13 @@ def load_path(file: PathLike) -> np.ndarray:
         header = fh.readline().replace(",", " ").split()
     data = np.atleast_2d(np.loadtxt(file, delimiter=delimiter, skiprows=1, dtype=float))
     if data.size == 0:
-        raise GeometryError(f"{file}: no points")
+        raise InvalidPathError(f"{file}: no points")
     if header and header[0] == "x1":
         if len(header) % 2:
-            raise GeometryError(f"{file}: robot columns come in x, y pairs, got {header}")
+            raise InvalidPathError(f"{file}: robot columns come in x, y pairs, got {header}")
         return data.reshape(len(data), len(header) // 2, 2)
     if not header or header[0] not in ("x", "c1") or len(header) != data.shape[1]:
-        raise GeometryError(f"{file}: header {header} does not match {data.shape[1]} columns")
+        raise InvalidPathError(f"{file}: header {header} does not match {data.shape[1]} columns")
     return data
 
 
@@ -243,14 +243,15 @@ def _is_float(v) -> bool:
 def _closed_polygon(c, i: int) -> np.ndarray:
     a = np.asarray(c, dtype=float)
     if a.ndim != 2 or a.shape[1] != 3:
-        raise GeometryError(f"component {i}: a polygon is (n, 3) points, got shape {a.shape}")
+        raise InvalidObstacleError(f"component {i}: a polygon is (n, 3) points, got shape "
+                                   f"{a.shape}")
     if len(a) > 1 and np.allclose(a[0], a[-1]):
         a = a[:-1]
     if len(a) < 3:
-        raise GeometryError(f"component {i}: a closed polygon needs 3 or more vertices, got "
-                            f"{len(a)}")
+        raise InvalidObstacleError(f"component {i}: a closed polygon needs 3 or more vertices, got "
+                                   f"{len(a)}")
     if not np.isfinite(a).all():
-        raise GeometryError(f"component {i}: points must be finite")
+        raise InvalidObstacleError(f"component {i}: points must be finite")
     return a
 
 
@@ -292,6 +293,6 @@ def _intersection(pos, a, b) -> np.ndarray:
     q, s = pos[b[0]], pos[b[1]] - pos[b[0]]
     denom = r[0] * s[1] - r[1] * s[0]
     if abs(denom) < 1e-12:
-        raise GeometryError("spherogram's drawing has parallel strands at a crossing")
+        raise InvalidObstacleError("spherogram's drawing has parallel strands at a crossing")
     t = ((q - p)[0] * s[1] - (q - p)[1] * s[0]) / denom
     return p + t * r

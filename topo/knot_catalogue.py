@@ -17,6 +17,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .errors import UnknownCatalogueEntryError
+
 __all__ = ["trefoil", "figure_eight", "torus_knot", "hopf", "borromean", "unlink",
            "whitehead", "theta_graph", "handcuff_graph", "with_loops", "torus_knot_genus2",
            "get", "names", "get_graph", "graph_names"]
@@ -174,11 +176,11 @@ def get(name: str) -> list[np.ndarray]:
 
     Raises
     ------
-    KeyError
-        For an unknown name (the message lists the known ones).
+    UnknownCatalogueEntryError
+        For an unknown name (a KeyError; the message lists the known ones).
     """
     if name not in _CATALOGUE:
-        raise KeyError(f"unknown catalogue entry {name!r}; known: {', '.join(names())}")
+        raise UnknownCatalogueEntryError(name, names())
     return _CATALOGUE[name]()
 
 
@@ -192,8 +194,8 @@ def get_graph(name: str):
 
     Raises
     ------
-    KeyError
-        For an unknown name (the message lists the known ones).
+    UnknownCatalogueEntryError
+        For an unknown name (a KeyError; the message lists the known ones).
 
     Examples
     --------
@@ -202,5 +204,5 @@ def get_graph(name: str):
     ((2, 3), 3)
     """
     if name not in _GRAPHS:
-        raise KeyError(f"unknown spatial graph {name!r}; known: {', '.join(graph_names())}")
+        raise UnknownCatalogueEntryError(name, graph_names(), "spatial graph")
     return _GRAPHS[name]()

@@ -28,8 +28,8 @@ from fpgroups import Presentation, Word
 from ._csr import as_segments, build_csr
 from ._geometry2d import (points_in_disk, points_in_polygon, points_strictly_in_polygon,
                           segments_hit_disk, segments_hit_polygon)
-from .errors import GeometryError, ObstacleCollisionError
-from ._immutable import restore_slots
+from .errors import InvalidObstacleError, InvalidPathError
+from .space import SpaceBase
 
 __all__ = ["PlanarSpace", "Disk", "Polygon", "Ray"]
 
@@ -57,7 +57,7 @@ class Ray:
     direction: tuple[float, float]
 
 
-class PlanarSpace:
+class PlanarSpace(SpaceBase):
     """The plane minus closed polygonal and circular obstacles, with one ray per obstacle.
 
     Obstacle ``i`` (0-based; polygons first, then disks) gives generator ``u{i+1}``
@@ -81,7 +81,7 @@ class PlanarSpace:
 
     Raises
     ------
-    GeometryError
+    InvalidObstacleError
         Malformed obstacles, a representative point not inside its obstacle, or rays that
         intersect.
 
@@ -113,7 +113,8 @@ class PlanarSpace:
         for k, poly in enumerate(polygons):
             v = np.asarray(poly, dtype=float)
             if v.ndim != 2 or v.shape[1] != 2 or len(v) < 3 or not np.isfinite(v).all():
-                raise GeometryError(f"polygon {k}: vertices must be a finite (V>=3, 2) array")
+                raise InvalidObstacleError(
+                    f"polygon {k}: vertices must be a finite (V>=3, 2) array")
             obstacles.append(Polygon(tuple(map(tuple, v.tolist()))))
         for k, disk in enumerate(disks):
             try:
@@ -121,9 +122,10 @@ class PlanarSpace:
                 c = tuple(float(x) for x in center)
                 r = float(radius)
             except (TypeError, ValueError):
-                raise GeometryError(f"disk {k}: expected (center, radius), got {disk!r}") from None
+                raise InvalidObstacleError(
+                    f"disk {k}: expected (center, radius), got {disk!r}") from None
             if len(c) != 2 or not r > 0 or not np.isfinite(c).all() or not np.isfinite(r):
-                raise GeometryError(f"disk {k}: needs a 2-D centre and a positive radius")
+                raise InvalidObstacleError(f"disk {k}: needs a 2-D centre and a positive radius")
             obstacles.append(Disk(c, r))
         n = len(obstacles)
         if representatives is None:
@@ -131,14 +133,15 @@ class PlanarSpace:
         else:
             reps = np.asarray(representatives, float)
             if reps.shape != (n, 2):
-                raise GeometryError(f"representatives must have shape ({n}, 2), got {reps.shape}")
+                raise InvalidObstacleError(
+                    f"representatives must have shape ({n}, 2), got {reps.shape}")
         for i, o in enumerate(obstacles):
             if not _strictly_inside(o, reps[i]):
-                raise GeometryError(
+                raise InvalidObstacleError(
                     f"representative point {reps[i].tolist()} of obstacle {i} is not strictly "
                     "inside it")
         d = _choose_direction(reps, direction)
-        set_ = object.__setattr__
+        set_ = SpaceBase._set
         set_(self, "_obstacles", tuple(obstacles))
         set_(self, "_reps", reps)
         reps.setflags(write=False)
@@ -155,16 +158,10 @@ class PlanarSpace:
         set_(self, "_sorted_v", uv[order, 1].copy())
         set_(self, "_sorted_idx", order.astype(np.int64))
         if n > 1 and np.any(np.diff(self._sorted_u) == 0):
-            raise GeometryError(f"rays overlap: two representative points lie on one line "
-                                f"in direction {d.tolist()}; choose another direction")
+            raise InvalidObstacleError(f"rays overlap: two representative points lie on one line "
+                                       f"in direction {d.tolist()}; choose another direction")
 
     # -- attributes ----------------------------------------------------------------
-    def __setstate__(self, state):
-        restore_slots(self, state)
-
-    def __setattr__(self, name, value):
-        raise AttributeError(f"PlanarSpace is immutable: cannot set {name!r}")
-
     @property
     def presentation(self) -> Presentation:
         """The free group on ``u1..un`` (one generator per obstacle)."""
@@ -210,7 +207,7 @@ class PlanarSpace:
         """True where a point is outside every (closed) obstacle."""
         p = np.asarray(points, float)
         if p.ndim != 2 or p.shape[1] != 2:
-            raise GeometryError(f"points must have shape (m, 2), got {p.shape}")
+            raise InvalidPathError(f"points must have shape (m, 2), got {p.shape}")
         free = np.ones(len(p), bool)
         for o in self._obstacles:
             if isinstance(o, Disk):
@@ -288,7 +285,7 @@ class PlanarSpace:
         ------
         ObstacleCollisionError
             Names the first segment that meets an obstacle, and the obstacle.
-        GeometryError
+        InvalidPathError
             If ``path`` has the wrong shape.
 
         Examples
@@ -297,30 +294,7 @@ class PlanarSpace:
         >>> space.word([[2, -1], [2, 2], [-2, 2], [2, 2]])
         Word([])
         """
-        p = _as_path(path, 2)
-        if len(p) == 1:
-            bad = np.flatnonzero(~self.free_points(p))
-            if bad.size:
-                raise ObstacleCollisionError(
-                    f"path vertex 0 lies in obstacle {bad[0]}", 0, int(bad[0]))
-            return Word()
-        hits = self.obstacle_hits(p[:-1], p[1:])
-        if hits.any():
-            k, i = np.argwhere(hits)[0]
-            raise ObstacleCollisionError(
-                f"segment {k} ({p[k].tolist()} -> {p[k + 1].tolist()}) enters obstacle {i}",
-                int(k), int(i))
-        offsets, letters = self.segment_words(p[:-1], p[1:])
-        return Word(letters.tolist())
-
-
-def _as_path(path, d: int) -> np.ndarray:
-    p = np.asarray(path, dtype=float)
-    if p.ndim != 2 or p.shape[1] != d or len(p) == 0:
-        raise GeometryError(f"a path must be a non-empty (T, {d}) array, got shape {p.shape}")
-    if not np.isfinite(p).all():
-        raise GeometryError("path coordinates must be finite")
-    return p
+        return super().word(path)
 
 
 def _default_representative(o) -> tuple[float, float]:
@@ -329,7 +303,7 @@ def _default_representative(o) -> tuple[float, float]:
     v = np.array(o.vertices)
     ys = np.unique(v[:, 1])
     if len(ys) < 2:
-        raise GeometryError("a polygon with all vertices at one height has no interior")
+        raise InvalidObstacleError("a polygon with all vertices at one height has no interior")
     mid = len(ys) // 2
     y = 0.5 * (ys[mid - 1] + ys[mid])   # a height through the interior, at no vertex
     q = np.roll(v, -1, axis=0)
@@ -353,11 +327,11 @@ def _choose_direction(reps: np.ndarray, direction) -> np.ndarray:
     if direction is not None:
         d = np.asarray(direction, float)
         if d.shape != (2,) or not np.isfinite(d).all() or not np.hypot(*d) > 0:
-            raise GeometryError(f"direction must be a nonzero 2-vector, got {direction!r}")
+            raise InvalidObstacleError(f"direction must be a nonzero 2-vector, got {direction!r}")
         return d
     for cand in [(0.0, 1.0), *_FALLBACK_DIRECTIONS]:
         d = np.array(cand)
         u = reps @ np.array([d[1], -d[0]])
         if len(np.unique(u)) == len(u):
             return d
-    raise GeometryError("could not choose a ray direction; pass direction=...")
+    raise InvalidObstacleError("could not choose a ray direction; pass direction=...")

@@ -37,9 +37,8 @@ from fpgroups import Presentation, Word
 from ._csr import as_segments, build_csr
 from ._geometry2d import (points_in_polygon, points_strictly_in_polygon,
                           segments_cross_boundary, segments_hit_polygon)
-from .errors import GeometryError, ObstacleCollisionError
-from .planar import _as_path
-from ._immutable import restore_slots
+from .errors import InvalidObstacleError, InvalidPathError
+from .space import SpaceBase
 
 __all__ = ["TorusSpace", "SolidTorus", "SlabHandlebody"]
 
@@ -64,7 +63,7 @@ class SlabHandlebody:
     thickness: float
 
 
-class TorusSpace:
+class TorusSpace(SpaceBase):
     """R^3 minus disjoint, unlinked, unknotted solid tori and slab handlebodies.
 
     Generators ``u1..un``: tori first (one each), then the holes of each slab in order.
@@ -80,7 +79,7 @@ class TorusSpace:
 
     Raises
     ------
-    GeometryError
+    InvalidObstacleError
         Malformed obstacles, or (with ``check``) obstacles that meet each other or a
         spanning surface of another obstacle.
 
@@ -105,19 +104,13 @@ class TorusSpace:
         for i, s in enumerate(ss):
             surfaces += [("slab", i, h) for h in range(len(s.holes))]
         n = len(surfaces)
-        object.__setattr__(self, "_tori", ts)
-        object.__setattr__(self, "_slabs", ss)
-        object.__setattr__(self, "_surfaces", tuple(surfaces))
-        object.__setattr__(self, "_presentation", Presentation(
+        self._set("_tori", ts)
+        self._set("_slabs", ss)
+        self._set("_surfaces", tuple(surfaces))
+        self._set("_presentation", Presentation(
             [f"u{i + 1}" for i in range(n)], name=f"R3 minus {len(ts)} tori, {len(ss)} slabs"))
         if check:
             self._check_disjoint()
-
-    def __setstate__(self, state):
-        restore_slots(self, state)
-
-    def __setattr__(self, name, value):
-        raise AttributeError(f"TorusSpace is immutable: cannot set {name!r}")
 
     @property
     def presentation(self) -> Presentation:
@@ -149,7 +142,7 @@ class TorusSpace:
         """True where a point lies outside every closed obstacle."""
         p = np.asarray(points, float)
         if p.ndim != 2 or p.shape[1] != 3:
-            raise GeometryError(f"points must have shape (m, 3), got {p.shape}")
+            raise InvalidPathError(f"points must have shape (m, 3), got {p.shape}")
         return self.free_segments(p, p)
 
     def free_segments(self, starts, ends) -> np.ndarray:
@@ -208,6 +201,8 @@ class TorusSpace:
         ObstacleCollisionError
             Names the first segment that meets an obstacle, and the obstacle (0-based,
             tori first).
+        InvalidPathError
+            If ``path`` is not a non-empty, finite (T, 3) array.
 
         Examples
         --------
@@ -215,18 +210,7 @@ class TorusSpace:
         >>> space.word([[0, 0, 1], [0, 0, -1], [0, 0, 1]])
         Word([])
         """
-        p = _as_path(path, 3)
-        q = p if len(p) == 1 else p[:-1]
-        r = p if len(p) == 1 else p[1:]
-        hits = self.obstacle_hits(q, r)
-        if hits.any():
-            k, i = np.argwhere(hits)[0]
-            raise ObstacleCollisionError(
-                f"segment {k} ({q[k].tolist()} -> {r[k].tolist()}) enters obstacle {i}",
-                int(k), int(i))
-        if len(p) == 1:
-            return Word()
-        return Word(self.segment_words(q, r)[1].tolist())
+        return super().word(path)
 
     # -- checks ----------------------------------------------------------------------
     def _check_disjoint(self) -> None:
@@ -236,7 +220,7 @@ class TorusSpace:
             hits[:, i] = False
             if hits.any():
                 j = int(np.argwhere(hits)[0][1])
-                raise GeometryError(
+                raise InvalidObstacleError(
                     f"obstacle {i} or its spanning surface meets obstacle {j}: the obstacles "
                     "must be disjoint and unlinked, and surfaces must avoid other obstacles")
 
@@ -268,10 +252,10 @@ def _torus(k, t) -> SolidTorus:
         a = np.asarray(axis, float)
         major, minor = float(major), float(minor)
     except (TypeError, ValueError):
-        raise GeometryError(f"torus {k}: expected (center, axis, major, minor)") from None
+        raise InvalidObstacleError(f"torus {k}: expected (center, axis, major, minor)") from None
     if c.shape != (3,) or a.shape != (3,) or not np.linalg.norm(a) > 0 \
             or not 0 < minor < major or not np.isfinite([*c, *a, major, minor]).all():
-        raise GeometryError(f"torus {k}: needs 3-D centre and axis, 0 < minor < major")
+        raise InvalidObstacleError(f"torus {k}: needs 3-D centre and axis, 0 < minor < major")
     a = a / np.linalg.norm(a)
     return SolidTorus(tuple(c.tolist()), tuple(a.tolist()), major, minor)
 
@@ -284,15 +268,16 @@ def _slab(k, s) -> SlabHandlebody:
         out = np.asarray(outer, float)
         hs = [np.asarray(h, float) for h in holes]
     except (TypeError, ValueError):
-        raise GeometryError(f"slab {k}: expected (outer, holes, z, thickness)") from None
+        raise InvalidObstacleError(f"slab {k}: expected (outer, holes, z, thickness)") from None
     for poly in [out, *hs]:
         if poly.ndim != 2 or poly.shape[1] != 2 or len(poly) < 3:
-            raise GeometryError(f"slab {k}: polygons must be (V>=3, 2) arrays")
+            raise InvalidObstacleError(f"slab {k}: polygons must be (V>=3, 2) arrays")
     for j, h in enumerate(hs):
         if not points_strictly_in_polygon(h, out).all():
-            raise GeometryError(f"slab {k}: hole {j} is not strictly inside the outer polygon")
+            raise InvalidObstacleError(
+                f"slab {k}: hole {j} is not strictly inside the outer polygon")
     if not float(thickness) > 0:
-        raise GeometryError(f"slab {k}: thickness must be positive")
+        raise InvalidObstacleError(f"slab {k}: thickness must be positive")
     return SlabHandlebody(tuple(map(tuple, out.tolist())),
                           tuple(tuple(map(tuple, h.tolist())) for h in hs),
                           float(z), float(thickness))

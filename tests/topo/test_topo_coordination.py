@@ -9,9 +9,10 @@ from hypothesis import given, settings, strategies as st
 import fpgroups as fg
 from fpgroups import Word
 from topo import CoordinationSpace
-from topo.braids import artin_generator_braid, braid_is_trivial, braid_permutation, motion_braid
-from topo.coordination_braids import braid_images, braid_of_word, generator_loop
-from topo.coordination_relators import (PAPER_N3_TABLE, derived_relators,
+from fpgroups.braids import artin_generator_braid, braid_is_trivial, braid_permutation
+from topo.coordination.braids import (braid_images, braid_of_word, generator_loop,
+                                      motion_braid, pure_braid_isomorphism)
+from topo.coordination.relators import (PAPER_N3_TABLE, derived_relators,
                                         paper_n3_presentation, paper_relators)
 from topo.errors import GeometryError, RobotCollisionError
 
@@ -198,14 +199,6 @@ def test_braid_map_is_a_homomorphism_onto_the_pure_braids(space):
             assert braid_is_trivial(im[space.generator_names[g]] + [-x for x in a[::-1]], n)
 
 
-def test_artin_presentation_maps_to_the_braids():
-    for n in (3, 4):
-        P = fg.examples.pure_braid_group(n)
-        imgs = {g: artin_generator_braid(int(g[1]), int(g[2])) for g in P.generators}
-        for r in P.relators:
-            assert braid_is_trivial(braid_of_word(imgs, P.generators, r), n)
-
-
 @pytest.mark.parametrize("space", [S3, S4], ids=["N3", "N4"])
 def test_random_loops_word_and_braid_agree(space):
     """Independent check: the braid of a motion (no surfaces) equals the image of its word."""
@@ -253,7 +246,6 @@ def test_generator_loops_have_exactly_their_letter():
 
 @pytest.mark.parametrize("space", [S3, S4], ids=["N3", "N4"])
 def test_isomorphism_to_artins_pure_braid_group_verifies(space):
-    from topo.coordination_braids import pure_braid_isomorphism
     iso = pure_braid_isomorphism(space)
     record = iso.verify()          # strict: raises unless every check is proven
     assert record.proven

@@ -11,8 +11,7 @@ from hypothesis import given, settings, strategies as st
 import fpgroups as fg
 from fpgroups import Presentation, Word
 from topo import knot_catalogue as kc
-from topo.crossings import IrregularProjectionError
-from topo.errors import GeometryError, ObstacleCollisionError
+from topo.errors import GeometryError, IrregularProjectionError, ObstacleCollisionError
 from topo.knots import LinkComplement
 
 from _support.data import DATA as _DATA
@@ -289,7 +288,7 @@ def test_free_points_and_segments_agree_with_brute_force():
     K = _trefoil()
     rng = np.random.default_rng(3)
     pts = rng.uniform(-4, 4, (3000, 3))
-    from topo.tubes import point_segment_distances
+    from topo.knots.tubes import point_segment_distances
     segs = K.diagram.segs
     d = np.min([point_segment_distances(pts, np.tile(a, (len(pts), 1)), np.tile(b, (len(pts), 1)))
                 for a, b in zip(segs.start, segs.end)], axis=0)
@@ -316,7 +315,7 @@ def test_whitehead_link(direction):
 
 def test_screened_free_segments_equal_the_exact_test():
     """Above 50k segments an occupancy mask screens far segments: same answers."""
-    from topo.tubes import segment_distances
+    from topo.knots.tubes import segment_distances
     K = _trefoil()
     rng = np.random.default_rng(11)
     s = rng.uniform(-4.5, 4.5, (60_000, 3))

@@ -217,7 +217,7 @@ def test_a_path_that_dips_under_a_crossing_and_comes_back_is_trivial():
     routes on either side (around the vertical segment) it is a relator, trivial in G.
 
     (A route through the crossing point itself meets the vertical segment; the tie rule
-    of ``topo.words3d`` counts it as pushed to its right, tested in
+    of ``topo.knots.words3d`` counts it as pushed to its right, tested in
     ``test_topo_words3d_ties.py``.)"""
     K = _space("trefoil")
     s = K.solver()

@@ -1,4 +1,4 @@
-"""Tests for spatial-graph complements (topo.spatial_graphs, LinkComplement.from_graph)."""
+"""Tests for spatial-graph complements (topo.knots.spatial_graphs, LinkComplement.from_graph)."""
 
 import numpy as np
 import pytest
@@ -7,10 +7,9 @@ import sympy
 import fpgroups as fg
 from fpgroups import Word
 from topo import knot_catalogue as kc
-from topo.crossings import IrregularProjectionError
-from topo.errors import GeometryError
+from topo.errors import GeometryError, IrregularProjectionError, NotALinkError
 from topo.knots import LinkComplement
-from topo.spatial_graphs import vertex_loop
+from topo.knots.spatial_graphs import vertex_loop
 
 DIRECTIONS = [None, (0.3, 0.2, 1.0), (1.0, 0.2, 0.4), (0.1, 1.0, 0.3)]
 t = sympy.Symbol("t")
@@ -114,6 +113,6 @@ def test_bad_graphs_raise_typed_errors():
     with pytest.raises(IrregularProjectionError):   # the theta's plane seen edge-on
         LinkComplement.from_graph(V, E, projection=(1, 0, 0))
     K = LinkComplement.from_graph(V, E)
-    with pytest.raises(GeometryError, match="spatial graphs"):
+    with pytest.raises(NotALinkError, match="spatial graphs"):
         K.wirtinger()
     assert not K.weinbaum_c4_t4()

@@ -1,4 +1,4 @@
-"""The tie rule of :mod:`topo.words3d`: a segment through a crossing point (meeting the
+"""The tie rule of :mod:`topo.knots.words3d`: a segment through a crossing point (meeting the
 crossing's vertical segment, or passing above or below it) gets the word of the nearby
 segment pushed to its right, in the plain and the indexed code paths, and splitting it
 (away from the crossing) does not change its word."""

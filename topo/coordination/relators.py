@@ -42,6 +42,8 @@ import numpy as np
 
 from fpgroups import Presentation, Word
 
+from ..errors import DerivationMismatchError
+
 __all__ = ["RelatorLoop", "relator_loops", "derived_relators", "derived_presentation",
            "paper_relators", "PAPER_N3_TABLE", "paper_n3_presentation"]
 
@@ -133,7 +135,7 @@ def derived_relators(space) -> list[tuple[str, Word]]:
 
     Raises
     ------
-    AssertionError
+    DerivationMismatchError
         Never in practice: if a loop of a 'trivial' intersection had a nontrivial word.
     """
     seen: dict[Word, str] = {}
@@ -142,7 +144,7 @@ def derived_relators(space) -> list[tuple[str, Word]]:
         core = loop.word.cyclically_reduce()
         if loop.kind == "trivial":
             if core:
-                raise AssertionError(f"loop {loop.robots} {loop.sides} should be trivial")
+                raise DerivationMismatchError(f"loop {loop.robots} {loop.sides} should be trivial")
             continue
         key = core.cyclic_normal_form()
         if key not in seen:

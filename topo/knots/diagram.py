@@ -16,7 +16,7 @@ surface U_i (see :meth:`Diagram.locate`).
 Examples
 --------
 >>> import numpy as np
->>> from topo.crossings import segment_table
+>>> from topo.knots.crossings import segment_table
 >>> t = np.linspace(0, 2 * np.pi, 60, endpoint=False)
 >>> trefoil = np.c_[np.sin(t) + 2 * np.sin(2 * t), np.cos(t) - 2 * np.cos(2 * t), -np.sin(3 * t)]
 >>> D = Diagram(segment_table([trefoil]))
@@ -28,10 +28,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from .crossings import (IrregularProjectionError, SegmentTable, _cross, check_regular,
-                        find_crossings)
+from ..errors import IrregularProjectionError
+from ._faces import crossing_rays, trace_faces
+from .crossings import SegmentTable, _cross, check_regular, find_crossings
 
-__all__ = ["Diagram", "renumber_faces"]
+__all__ = ["Diagram"]
 
 
 class Diagram:
@@ -115,8 +116,7 @@ class Diagram:
 
     # -- faces ---------------------------------------------------------------------
     def _build_faces(self, direction) -> None:
-        c, segs = self.crossings, self.segs
-        C = len(c)
+        C = len(self.crossings)
         if C == 0:  # one component, no crossing: inside and outside
             area = self.piece_area(0)
             inside_left = area > 0
@@ -126,14 +126,7 @@ class Diagram:
             self.quadrants = np.zeros((0, 4), dtype=np.int64)
             self.rays = np.zeros((0, 4), dtype=np.int64)
             return
-        d = segs.end[:, :2] - segs.start[:, :2]
-        d_over, d_under = d[c.over], d[c.under]
-        eo, eu = self.event_of_over, self.event_of_under
-        of, ob = 2 * eo, 2 * self.ev_prev[eo] + 1
-        uf, ub = 2 * eu, 2 * self.ev_prev[eu] + 1
-        left_turn = _cross(d_over, d_under) > 0
-        self.rays = rays = np.where(left_turn[:, None], np.c_[of, uf, ob, ub],
-                                    np.c_[of, ub, ob, uf])
+        self.rays = rays = crossing_rays(self)
         H = 4 * C
         origin = np.empty(H, dtype=np.int64)
         position = np.empty(H, dtype=np.int64)
@@ -141,26 +134,8 @@ class Diagram:
         position[rays.ravel()] = np.tile(np.arange(4), C)
         twin = np.arange(H) ^ 1
         nxt = rays[origin[twin], (position[twin] - 1) % 4]
-        face = np.full(H, -1, dtype=np.int64)
-        n_found = 0
-        for h0 in range(H):  # label the cycles of next (H = 4C half-edges)
-            if face[h0] >= 0:
-                continue
-            h = h0
-            while face[h] < 0:
-                face[h] = n_found
-                h = nxt[h]
-            n_found += 1
         piece_area = np.array([self.piece_area(p) for p in range(H // 2)])
-        half_area = np.empty(H)
-        half_area[0::2], half_area[1::2] = piece_area, -piece_area
-        area = np.bincount(face, weights=half_area, minlength=n_found)
-        negative = np.flatnonzero(area < 0)
-        if n_found != C + 2 or len(negative) != 1:
-            raise IrregularProjectionError(
-                f"the diagram is not connected ({n_found} faces for {C} crossings; a split "
-                "link in this projection)", direction)
-        face = renumber_faces(face, int(negative[0]), n_found)
+        face, n_found = trace_faces(nxt, piece_area, C + 2, "the diagram", direction)
         self.half_face, self.next_half = face, nxt
         self.left_face, self.right_face = face[0::2], face[1::2]
         self.n_faces = n_found
@@ -200,17 +175,15 @@ class Diagram:
             return
         n_arcs = 0
         n_comp = len(self.segs.first) - 1
-        for k in range(n_comp):
+        for k in range(n_comp):   # every component has an event: the map is connected
             evs = np.arange(self.ev_first[k], self.ev_first[k + 1])
             under = evs[~self.ev_over[evs]]
             start = under[0] if len(under) else evs[0]
-            m = len(evs)
             rot = np.roll(evs, -(start - evs[0]))
             breaks = ~self.ev_over[rot]
             breaks[0] = True
             arc[rot] = n_arcs + np.cumsum(breaks) - 1
             n_arcs += int(breaks.sum())
-            assert m > 0
         self.arc_of_piece, self.n_arcs = arc, n_arcs
 
     # -- point location ------------------------------------------------------------
@@ -307,15 +280,3 @@ class Diagram:
             height = np.where(face > 0, z_dn + s * (z_up - z_dn), np.nan)
         return face, height
 
-
-def renumber_faces(face: np.ndarray, unbounded: int, n_faces: int) -> np.ndarray:
-    """Face labels of the half-edges, renumbered: the unbounded face 0, the bounded faces
-    1..q in the order of their first half-edge (so region numbers are deterministic)."""
-    H = len(face)
-    first_seen = np.full(n_faces, H)
-    np.minimum.at(first_seen, face, np.arange(H))
-    order = [f for f in np.argsort(first_seen, kind="stable") if f != unbounded]
-    renum = np.empty(n_faces, dtype=np.int64)
-    renum[unbounded] = 0
-    renum[order] = np.arange(1, n_faces)
-    return renum[face]

@@ -25,9 +25,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import GeometryError
+from ..errors import InvalidObstacleError, IrregularProjectionError
 
-__all__ = ["IrregularProjectionError", "SegmentTable", "Crossings", "segment_table",
+__all__ = ["SegmentTable", "Crossings", "segment_table",
            "projection_frame", "candidate_pairs", "find_crossings", "check_regular",
            "RELATIVE_TOLERANCE"]
 
@@ -35,23 +35,6 @@ RELATIVE_TOLERANCE = 1e-9
 """Degeneracy tolerance, as a fraction of the projection's diameter."""
 
 _MIN_SINE = 1e-7  # crossings flatter than this are not transverse
-
-
-class IrregularProjectionError(GeometryError):
-    """The diagram in this projection direction is not regular.
-
-    Attributes
-    ----------
-    direction : numpy.ndarray or None
-        The viewing direction that was rejected.
-    reason : str
-        Why (names the segments involved, 0-based global segment indices).
-    """
-
-    def __init__(self, reason: str, direction=None):
-        super().__init__(f"irregular projection: {reason}")
-        self.reason = reason
-        self.direction = None if direction is None else np.array(direction, dtype=float)
 
 
 @dataclass(frozen=True, eq=False)
@@ -69,9 +52,9 @@ class SegmentTable:
     first : ndarray (n_components + 1,) of int
         Segments of component k are ``first[k]:first[k+1]``.
     node_start, node_end : ndarray (S,) of int, optional
-        For spatial graphs (:mod:`topo.spatial_graphs`): the graph vertex a segment starts
-        or ends at, ``-1`` inside an edge; ``next``/``prev`` are ``-1`` at a vertex. None
-        for closed polygons.
+        For spatial graphs (:mod:`topo.knots.spatial_graphs`): the graph vertex a segment
+        starts or ends at, ``-1`` inside an edge; ``next``/``prev`` are ``-1`` at a vertex.
+        None for closed polygons.
     """
 
     start: np.ndarray
@@ -151,7 +134,7 @@ def projection_frame(direction) -> np.ndarray:
     d = np.asarray(direction, dtype=float).reshape(3)
     norm = np.linalg.norm(d)
     if not np.isfinite(norm) or norm == 0:
-        raise GeometryError(f"projection direction {direction!r} is not a nonzero vector")
+        raise InvalidObstacleError(f"projection direction {direction!r} is not a nonzero vector")
     d = d / norm
     if np.allclose(d, [0, 0, 1]):
         return np.eye(3)
@@ -167,7 +150,7 @@ def segment_table(components) -> SegmentTable:
 
     Raises
     ------
-    GeometryError
+    InvalidObstacleError
         If a component has fewer than 3 vertices, a non-finite coordinate, or a repeated
         consecutive vertex (the message names the component and vertex).
     """
@@ -175,22 +158,22 @@ def segment_table(components) -> SegmentTable:
     for k, c in enumerate(components):
         v = np.asarray(c, dtype=float)
         if v.ndim != 2 or v.shape[1] != 3 or len(v) < 3:
-            raise GeometryError(f"component {k} must be an (n, 3) array with n >= 3, "
-                                f"got shape {v.shape}")
+            raise InvalidObstacleError(f"component {k} must be an (n, 3) array with n >= 3, "
+                                       f"got shape {v.shape}")
         if not np.all(np.isfinite(v)):
-            raise GeometryError(f"component {k} has a non-finite coordinate")
+            raise InvalidObstacleError(f"component {k} has a non-finite coordinate")
         w = np.roll(v, -1, axis=0)
         lengths = np.linalg.norm(w - v, axis=1)
         if np.any(lengths == 0):
             i = int(np.argmax(lengths == 0))
-            raise GeometryError(f"component {k}: vertex {i} repeats the next vertex "
-                                "(the closing edge is implied; do not repeat the first)")
+            raise InvalidObstacleError(f"component {k}: vertex {i} repeats the next vertex "
+                                       "(the closing edge is implied; do not repeat the first)")
         starts.append(v)
         ends.append(w)
         comp.append(np.full(len(v), k))
         first.append(first[-1] + len(v))
     if not starts:
-        raise GeometryError("no components given")
+        raise InvalidObstacleError("no components given")
     first_a = np.array(first)
     n = first_a[-1]
     idx = np.arange(n)
@@ -316,7 +299,7 @@ def find_crossings(segs: SegmentTable, direction=None) -> Crossings:
     ------
     IrregularProjectionError
         If a crossing is not transverse, or three strands meet in one point.
-    GeometryError
+    InvalidObstacleError
         If two strands meet in space (the polygons are not disjoint and embedded).
     """
     delta = RELATIVE_TOLERANCE * segs.scale
@@ -343,8 +326,8 @@ def find_crossings(segs: SegmentTable, direction=None) -> Crossings:
     gap = np.abs(zi - zj)
     if np.any(gap <= delta):
         k = int(np.argmin(gap))
-        raise GeometryError(f"segments {i[k]} and {j[k]} intersect in space: the polygons "
-                            "must be disjoint and embedded")
+        raise InvalidObstacleError(f"segments {i[k]} and {j[k]} intersect in space: the polygons "
+                                   "must be disjoint and embedded")
     top = zi > zj
     over, under = np.where(top, i, j), np.where(top, j, i)
     t_over, t_under = np.where(top, t, u), np.where(top, u, t)

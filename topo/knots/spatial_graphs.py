@@ -4,14 +4,14 @@ A spatial graph is given by vertices in R^3 and edges (straight, or polylines th
 waypoints). Its projection is a planar map whose nodes are the crossings (degree 4) and
 the graph's vertices (any degree); the pieces are the parts of the edges between nodes.
 :class:`GraphDiagram` builds that map with the same half-edge structure as
-:class:`~topo.diagram.Diagram` (faces on the left, the unbounded face found by its
+:class:`~topo.knots.diagram.Diagram` (faces on the left, the unbounded face found by its
 negative area), so the Dehn presentation, the lifted surfaces ``U_i`` and the path words
-of :class:`~topo.knots.LinkComplement` work unchanged: one generator per bounded region,
+of :class:`~topo.knots.complement.LinkComplement` work unchanged: one generator per bounded region,
 one relator per crossing.
 
 At a graph vertex the surfaces of the regions around it meet only at the vertex, inside
 the obstacle: there is no codimension-2 intersection in the complement, hence no
-relator. :meth:`topo.knots.LinkComplement.vertex_loop` makes that a checked fact: the
+relator. :func:`vertex_loop` makes that a checked fact: the
 word of a loop on a small sphere around the vertex that encircles all its edges (the
 Wirtinger vertex relation, product of the edge meridians) is computed by the path-word
 code and must be freely trivial. Euler's formula agrees: with V trivalent vertices and C
@@ -33,10 +33,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from .crossings import (_MIN_SINE, IrregularProjectionError, SegmentTable, _cross,
-                        check_regular, find_crossings)
-from .diagram import Diagram, renumber_faces
-from .errors import GeometryError
+from ..errors import (DerivationMismatchError, InvalidObstacleError,
+                      IrregularProjectionError)
+from ._faces import crossing_rays, trace_faces
+from .crossings import _MIN_SINE, SegmentTable, _cross, check_regular, find_crossings
+from .diagram import Diagram
+from .tubes import point_segment_distances
 
 __all__ = ["graph_segment_table", "edge_polylines", "GraphDiagram", "vertex_loop",
            "check_vertex_loops", "vertex_clearance"]
@@ -53,32 +55,33 @@ def edge_polylines(vertices, edges) -> list[np.ndarray]:
 
     Raises
     ------
-    GeometryError
+    InvalidObstacleError
         Bad shapes, an index out of range (named), a loop edge with fewer than two
         waypoints, or two consecutive equal points.
     """
     V = np.asarray(vertices, dtype=float)
     if V.ndim != 2 or V.shape[1] != 3 or len(V) < 1 or not np.all(np.isfinite(V)):
-        raise GeometryError(f"vertices must be a finite (V, 3) array, got shape {V.shape}")
+        raise InvalidObstacleError(f"vertices must be a finite (V, 3) array, got shape {V.shape}")
     if len(edges) == 0:
-        raise GeometryError("a spatial graph needs at least one edge")
+        raise InvalidObstacleError("a spatial graph needs at least one edge")
     out = []
     for k, e in enumerate(edges):
         if len(e) not in (2, 3):
-            raise GeometryError(f"edge {k} must be (i, j) or (i, j, waypoints), got {e!r}")
+            raise InvalidObstacleError(f"edge {k} must be (i, j) or (i, j, waypoints), got {e!r}")
         i, j = int(e[0]), int(e[1])
         for v in (i, j):
             if not 0 <= v < len(V):
-                raise GeometryError(f"edge {k} names vertex {v}; vertices are 0..{len(V) - 1}")
+                raise InvalidObstacleError(f"edge {k} names vertex {v}; vertices are "
+                                           f"0..{len(V) - 1}")
         way = np.asarray(e[2], dtype=float).reshape(-1, 3) if len(e) == 3 else np.zeros((0, 3))
         if not np.all(np.isfinite(way)):
-            raise GeometryError(f"edge {k} has a non-finite waypoint")
+            raise InvalidObstacleError(f"edge {k} has a non-finite waypoint")
         if i == j and len(way) < 2:
-            raise GeometryError(f"edge {k} is a loop at vertex {i}: it needs at least two "
-                                "waypoints")
+            raise InvalidObstacleError(f"edge {k} is a loop at vertex {i}: it needs at least two "
+                                       "waypoints")
         line = np.vstack([V[i], way, V[j]])
         if np.any(np.linalg.norm(np.diff(line, axis=0), axis=1) == 0):
-            raise GeometryError(f"edge {k} repeats a point (consecutive equal points)")
+            raise InvalidObstacleError(f"edge {k} repeats a point (consecutive equal points)")
         out.append(line)
     return out
 
@@ -110,7 +113,7 @@ def graph_segment_table(vertices, edges, frame=None) -> SegmentTable:
 class GraphDiagram(Diagram):
     """The planar map of a projected spatial graph (see the module text).
 
-    Attributes are those of :class:`~topo.diagram.Diagram` (``left_face``,
+    Attributes are those of :class:`~topo.knots.diagram.Diagram` (``left_face``,
     ``right_face``, ``quadrants``, ``locate``, ...), plus ``piece_nodes`` (start and end
     node of each piece: crossings ``0..C-1``, graph vertex ``v`` as node ``C + v``).
     There are no Wirtinger arcs (``arc_of_piece`` is None).
@@ -124,8 +127,8 @@ class GraphDiagram(Diagram):
 
     def __init__(self, segs: SegmentTable, direction=None):
         if segs.node_start is None:
-            raise GeometryError("GraphDiagram needs a graph segment table "
-                                "(graph_segment_table)")
+            raise InvalidObstacleError("GraphDiagram needs a graph segment table "
+                                       "(graph_segment_table)")
         check_regular(segs, direction)
         self.segs = segs
         self.crossings = find_crossings(segs, direction)
@@ -179,8 +182,7 @@ class GraphDiagram(Diagram):
         return np.vstack([pa, segs.start[sa + 1:sb + 1], pb])
 
     def _build_faces(self, direction) -> None:
-        c, segs = self.crossings, self.segs
-        C, P = len(c), self.n_pieces
+        C, P = len(self.crossings), self.n_pieces
         H = 2 * P
         lines = [self.piece_polyline(p) for p in range(P)]
         origin = self.piece_nodes.T.ravel(order="F")  # 2p: start node, 2p+1: end node
@@ -189,13 +191,7 @@ class GraphDiagram(Diagram):
             heading[2 * p] = line[1, :2] - line[0, :2]
             heading[2 * p + 1] = line[-2, :2] - line[-1, :2]
         # crossings keep the link convention (rays from the outgoing over-strand)
-        d = segs.end[:, :2] - segs.start[:, :2]
-        eo, eu = self.event_of_over, self.event_of_under
-        of, ob = 2 * eo, 2 * self.ev_prev[eo] + 1
-        uf, ub = 2 * eu, 2 * self.ev_prev[eu] + 1
-        left_turn = _cross(d[c.over], d[c.under]) > 0
-        self.rays = np.where(left_turn[:, None], np.c_[of, uf, ob, ub],
-                             np.c_[of, ub, ob, uf]).reshape(C, 4)
+        self.rays = crossing_rays(self)
         ring = {n: list(self.rays[n]) for n in range(C)}
         for h in np.flatnonzero(origin >= C):   # graph vertices: sort by angle
             ring.setdefault(int(origin[h]), []).append(int(h))
@@ -210,27 +206,10 @@ class GraphDiagram(Diagram):
         for n, hs in ring.items():
             for pos, h in enumerate(hs):   # arriving along twin(h): turn to the ray before h
                 nxt[h ^ 1] = hs[(pos - 1) % len(hs)]
-        face = np.full(H, -1, dtype=np.int64)
-        n_found = 0
-        for h0 in range(H):
-            if face[h0] >= 0:
-                continue
-            h = h0
-            while face[h] < 0:
-                face[h] = n_found
-                h = nxt[h]
-            n_found += 1
         piece_area = np.array([0.5 * np.sum(_cross(ln[:-1, :2], ln[1:, :2])) for ln in lines])
-        half_area = np.empty(H)
-        half_area[0::2], half_area[1::2] = piece_area, -piece_area
-        area = np.bincount(face, weights=half_area, minlength=n_found)
-        negative = np.flatnonzero(area < 0)
         expected = P - len(ring) + 2  # Euler's formula for a connected plane graph
-        if n_found != expected or len(negative) != 1:
-            raise IrregularProjectionError(
-                f"the projected graph is not connected ({n_found} faces, {expected} expected "
-                "for a connected plane graph)", direction)
-        face = renumber_faces(face, int(negative[0]), n_found)
+        face, n_found = trace_faces(nxt, piece_area, expected, "the projected graph",
+                                    direction)
         self.half_face, self.next_half = face, nxt
         self.left_face, self.right_face = face[0::2], face[1::2]
         self.n_faces = n_found
@@ -259,7 +238,7 @@ def vertex_loop(space, v: int, n: int = 24) -> np.ndarray:
 
     Raises
     ------
-    GeometryError
+    InvalidObstacleError
         If the tube radius leaves no room for such a loop.
     """
     D, r = space.diagram, space.radius
@@ -270,7 +249,6 @@ def vertex_loop(space, v: int, n: int = 24) -> np.ndarray:
         line = D.piece_polyline(h >> 1)
         lines.append(line[::-1] if h % 2 else line)
     center = lines[0][0]
-    from .tubes import point_segment_distances
     dist_all = point_segment_distances(np.tile(center, (segs.n, 1)), segs.start, segs.end)
     end_dist = np.linalg.norm(segs.end - center, axis=1)
     start_dist = np.linalg.norm(segs.start - center, axis=1)
@@ -294,8 +272,8 @@ def vertex_loop(space, v: int, n: int = 24) -> np.ndarray:
             break
         rho = 0.8 * rho
     if rho <= 1.1 * r:
-        raise GeometryError(f"tube radius {r} too large at graph vertex {v}: no room for "
-                            f"its vertex loop (sphere radius {rho:.3g})")
+        raise InvalidObstacleError(f"tube radius {r} too large at graph vertex {v}: no room for "
+                                   f"its vertex loop (sphere radius {rho:.3g})")
     exits = []   # where each edge leaves the sphere, and every own point inside it
     for ln in lines:
         dist = np.linalg.norm(ln - center, axis=1)
@@ -313,8 +291,8 @@ def vertex_loop(space, v: int, n: int = 24) -> np.ndarray:
     w = cand[int(np.argmax(ang))]
     alpha = ang.max() - 2.0 * np.arcsin(min(1.0, r / rho))
     if alpha <= 0:
-        raise GeometryError(f"tube radius {r} too large at graph vertex {v}: its edges "
-                            "leave no free cap for the vertex loop")
+        raise InvalidObstacleError(f"tube radius {r} too large at graph vertex {v}: its edges "
+                                   "leave no free cap for the vertex loop")
     e1 = np.cross(w, [0.31, 0.57, 0.76])
     e1 /= np.linalg.norm(e1)
     e2 = np.cross(w, e1)
@@ -326,7 +304,6 @@ def vertex_loop(space, v: int, n: int = 24) -> np.ndarray:
 
 def vertex_clearance(segs: SegmentTable) -> float:
     """The smallest distance from a graph vertex to an edge not incident to it."""
-    from .tubes import point_segment_distances
     best = np.inf
     for v in np.unique(segs.node_start[segs.node_start >= 0]):
         at = (segs.node_start == v) | (segs.node_end == v)
@@ -340,13 +317,21 @@ def vertex_clearance(segs: SegmentTable) -> float:
 
 
 def check_vertex_loops(space) -> None:
-    """Raise :class:`GeometryError` unless every vertex loop's word is freely trivial
-    (there is no relator at a graph vertex; see the module text)."""
+    """Check that every vertex loop's word is freely trivial (there is no relator at a
+    graph vertex; see the module text).
+
+    Raises
+    ------
+    InvalidObstacleError
+        If a vertex loop meets the tube (the radius is too large there).
+    DerivationMismatchError
+        If a vertex loop's word is not freely trivial (inconsistent surfaces).
+    """
     for v in sorted(space.diagram.vertex_rays):
         loop = vertex_loop(space, v)
         if not space.free_segments(loop[:-1], loop[1:]).all():
-            raise GeometryError(f"the loop around graph vertex {v} meets the tube")
+            raise InvalidObstacleError(f"the loop around graph vertex {v} meets the tube")
         w = space._raw_word(loop)
         if len(w):
-            raise GeometryError(f"graph vertex {v}: its loop word {list(w)} is not freely "
-                                "trivial (inconsistent surfaces at the vertex)")
+            raise DerivationMismatchError(f"graph vertex {v}: its loop word {list(w)} is not "
+                                          "freely trivial (inconsistent surfaces at the vertex)")

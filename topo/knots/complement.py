@@ -1,7 +1,7 @@
 """Knot and link complements: the Dehn presentation from a diagram, and path words.
 
 The obstacles are closed 3-D polygons thickened to tubes of radius ``radius``. A regular
-projection is chosen (or given); its planar map (:class:`~topo.diagram.Diagram`) gives one
+projection is chosen (or given); its planar map (:class:`~topo.knots.diagram.Diagram`) gives one
 generator ``u_i`` per bounded region and one relator per crossing. The surface ``U_i`` is
 the lift of region ``i`` to space (bounded by the strands, joined by vertical segments at
 the crossings, section 3 of the paper). A path's word lists its signed crossings of the
@@ -36,20 +36,26 @@ from __future__ import annotations
 
 import numpy as np
 
+import fpgroups as fg
 from fpgroups import Presentation, Word
 
-from .crossings import IrregularProjectionError, projection_frame, segment_table
+from ..errors import (DerivationMismatchError, InvalidObstacleError, IrregularProjectionError,
+                      NotALinkError, ObstacleCollisionError)
+from ..space import SpaceBase, _as_path
+from .crossings import projection_frame, segment_table
 from .diagram import Diagram
-from .errors import GeometryError, ObstacleCollisionError
+from .spatial_graphs import (GraphDiagram, check_vertex_loops, edge_polylines,
+                             graph_segment_table, vertex_clearance)
 from .tubes import TubeIndex, segment_distances
+from .wirtinger import dehn_to_wirtinger, wirtinger_presentation
 from .words3d import SegmentWords
 
-__all__ = ["LinkComplement", "IrregularProjectionError"]
+__all__ = ["LinkComplement"]
 
 _DEFAULT_DIRECTION = (0.0, 0.0, 1.0)
 
 
-class LinkComplement(SegmentWords):
+class LinkComplement(SegmentWords, SpaceBase):
     """The complement of tubes around closed polygons in R^3, with its Dehn presentation.
 
     Use :meth:`from_polygons`. Attributes are read-only.
@@ -58,6 +64,11 @@ class LinkComplement(SegmentWords):
     ----------
     presentation : Presentation
         The Dehn presentation (generators ``u1..uq``, one relator per crossing).
+    components : tuple of ndarray (n_k, 3)
+        The closed polygons (read-only arrays), or the edge polylines of a spatial graph.
+    obstacles : tuple of ndarray (n_k, 3)
+        The same: obstacle ``i`` of an :class:`~topo.errors.ObstacleCollisionError` is
+        the tube around ``components[i]``.
     diagram : Diagram
     frame : ndarray (3, 3)
         Rows ``e1, e2, d``; world point ``p`` has diagram coordinates ``frame @ p``.
@@ -73,26 +84,26 @@ class LinkComplement(SegmentWords):
     dim = 3
 
     def __init__(self, components, frame, diagram, radius, rejected=(), graph=None):
-        object.__setattr__(self, "components", tuple(np.array(c, dtype=float)
-                                                     for c in components))
+        self._set("components", tuple(np.array(c, dtype=float) for c in components))
         for c in self.components:
             c.setflags(write=False)
-        object.__setattr__(self, "frame", frame)
-        object.__setattr__(self, "diagram", diagram)
-        object.__setattr__(self, "radius", float(radius))
-        object.__setattr__(self, "rejected", tuple(rejected))
-        object.__setattr__(self, "graph", graph)
+        self._set("frame", frame)
+        self._set("diagram", diagram)
+        self._set("radius", float(radius))
+        self._set("rejected", tuple(rejected))
+        self._set("graph", graph)
         segs = diagram.segs
-        object.__setattr__(self, "_tube", TubeIndex(segs.start, segs.end, radius))
-        object.__setattr__(self, "_cache", {})
+        self._set("_tube", TubeIndex(segs.start, segs.end, radius))
+        self._set("_cache", {})
         self._check_radius()
         relators = self._relators()
         names = [f"u{i}" for i in range(1, diagram.n_faces)]
-        object.__setattr__(self, "presentation", Presentation(names, relators,
-                                                              name="Dehn presentation"))
+        self._set("presentation", Presentation(names, relators, name="Dehn presentation"))
 
-    def __setattr__(self, name, value):
-        raise AttributeError(f"LinkComplement is immutable: cannot set {name!r}")
+    @property
+    def obstacles(self) -> tuple[np.ndarray, ...]:
+        """The closed polygons (or graph edges) whose tubes are the obstacles."""
+        return self.components
 
     @classmethod
     def from_polygons(cls, components, projection=None, radius: float | None = None,
@@ -115,7 +126,7 @@ class LinkComplement(SegmentWords):
         ------
         IrregularProjectionError
             No regular projection (given, or found in ``max_tries`` seeded tries).
-        GeometryError
+        InvalidObstacleError
             Bad polygons, or a radius so large that tubes meet at a crossing.
         """
         if isinstance(components, np.ndarray) and components.ndim == 2:
@@ -143,8 +154,16 @@ class LinkComplement(SegmentWords):
 
         The Dehn presentation has one generator per bounded region of the projected graph
         and one relator per crossing; each graph vertex's loop word is checked to be
-        freely trivial (:mod:`topo.spatial_graphs`). ``components`` holds the edge
+        freely trivial (:mod:`topo.knots.spatial_graphs`). ``components`` holds the edge
         polylines and ``graph`` is ``(vertices, edges)``.
+
+        Raises
+        ------
+        IrregularProjectionError
+            No regular projection (given, or found in ``max_tries`` seeded tries).
+        InvalidObstacleError
+            Bad vertices or edges (the message names them), or a tube radius that leaves
+            no room at a crossing or a graph vertex.
 
         Examples
         --------
@@ -154,7 +173,6 @@ class LinkComplement(SegmentWords):
         >>> fg.abelian_invariants(H.presentation)
         (0, 0)
         """
-        from .spatial_graphs import GraphDiagram, edge_polylines, graph_segment_table
         world = edge_polylines(vertices, edges)  # validates
 
         def build(frame, d):
@@ -222,14 +240,13 @@ class LinkComplement(SegmentWords):
 
     def _relators(self) -> list[Word]:
         if self.graph is not None:
-            from .spatial_graphs import check_vertex_loops
             check_vertex_loops(self)
         rules = self.combinatorial_relators()
         for c, rule in enumerate(rules):
             loop = self.crossing_loop(c)
             got = self._raw_word(loop)
             if got.cyclically_reduce() not in set(rule.cyclic_permutations()):
-                raise GeometryError(  # the two derivations must agree (convention check)
+                raise DerivationMismatchError(  # the two derivations must agree
                     f"crossing {c}: the loop word {list(got)} is not a cyclic permutation of "
                     f"the rule's relator {list(rule)}")
         return list(rules)
@@ -239,10 +256,9 @@ class LinkComplement(SegmentWords):
 
         Raises
         ------
-        GeometryError
+        NotALinkError
             For a spatial graph (not implemented there).
         """
-        from .wirtinger import wirtinger_presentation
         self._links_only("the Wirtinger presentation")
         if "wirtinger" not in self._cache:
             self._cache["wirtinger"] = wirtinger_presentation(self.diagram)
@@ -258,12 +274,23 @@ class LinkComplement(SegmentWords):
         return comp
 
     def dehn_to_wirtinger(self):
-        """The isomorphism Dehn -> Wirtinger, with explicit proofs (``verify()`` passes)."""
-        from .wirtinger import dehn_to_wirtinger
+        """The isomorphism Dehn -> Wirtinger, with explicit proofs (``verify()`` passes).
+
+        Raises
+        ------
+        NotALinkError
+            For a spatial graph.
+        """
         return dehn_to_wirtinger(self.diagram, self.presentation, self.wirtinger())
 
     def is_alternating(self) -> bool:
-        """True when every component alternates over, under, over, ... at its crossings."""
+        """True when every component alternates over, under, over, ... at its crossings.
+
+        Raises
+        ------
+        NotALinkError
+            For a spatial graph.
+        """
         self._links_only("is_alternating")
         D = self.diagram
         if D.n_crossings == 0:
@@ -272,7 +299,7 @@ class LinkComplement(SegmentWords):
 
     def _links_only(self, what: str) -> None:
         if self.graph is not None:
-            raise GeometryError(f"{what} is implemented for links, not spatial graphs")
+            raise NotALinkError(f"{what} is implemented for links, not spatial graphs")
 
     def solver(self, budget: float = 2.0):
         """A word-problem solver for the Dehn presentation: the front door's best method.
@@ -291,13 +318,11 @@ class LinkComplement(SegmentWords):
 
         Examples
         --------
-        >>> from topo.knots import LinkComplement
         >>> from topo.knot_catalogue import trefoil
         >>> s = LinkComplement.from_polygons(trefoil()).solver()
         >>> s.method, s.complete, s.canonical
         ('knuth-bendix', True, True)
         """
-        import fpgroups as fg
         return fg.word_problem(self.presentation, budget=budget)
 
     def weinbaum_c4_t4(self) -> bool:
@@ -313,7 +338,6 @@ class LinkComplement(SegmentWords):
 
         Examples
         --------
-        >>> from topo.knots import LinkComplement
         >>> from topo import knot_catalogue as kc
         >>> LinkComplement.from_polygons(kc.trefoil()).weinbaum_c4_t4()
         True
@@ -344,8 +368,8 @@ class LinkComplement(SegmentWords):
                                 segs.start[cr.under], segs.end[cr.under])
         if np.any(gap <= 2 * self.radius):
             c = int(np.argmin(gap))
-            raise GeometryError(f"tube radius {self.radius} too large: the strands at "
-                                f"crossing {c} are only {gap[c]:.4g} apart")
+            raise InvalidObstacleError(f"tube radius {self.radius} too large: the strands at "
+                                       f"crossing {c} are only {gap[c]:.4g} apart")
 
     def free_points(self, points) -> np.ndarray:
         """True for points outside every tube (distance > radius from the curves)."""
@@ -364,21 +388,26 @@ class LinkComplement(SegmentWords):
         Raises
         ------
         ObstacleCollisionError
-            If a segment of the path enters a tube (names the first such segment).
-        GeometryError
-            If the path is not a ``(T, 3)`` array of finite numbers.
+            If a segment of the path enters a tube (names the first such segment, and the
+            component whose tube is nearest).
+        InvalidPathError
+            If the path is not a non-empty ``(T, 3)`` array of finite numbers.
         """
-        path = _as_path(path)
-        if len(path) >= 2:
-            ok = self.free_segments(path[:-1], path[1:])
-            if not ok.all():
-                k = int(np.argmin(ok))
-                raise ObstacleCollisionError(
-                    f"segment {k} of the path enters the tube of radius {self.radius}",
-                    segment=k, obstacle=int(self._nearest_component(path[k], path[k + 1])))
-        elif len(path) == 1 and not self.free_points(path)[0]:
-            raise ObstacleCollisionError("the path's only point is inside a tube", 0, 0)
-        return self._raw_word(path)
+        return super().word(path)
+
+    def _first_collision(self, starts, ends):
+        ok = self.free_segments(starts, ends)
+        if ok.all():
+            return None
+        k = int(np.argmin(ok))
+        return k, int(self._nearest_component(starts[k], ends[k]))
+
+    def _collision_error(self, starts, ends, segment, obstacle, single_point=False):
+        if single_point:
+            return ObstacleCollisionError("the path's only point is inside a tube", 0, obstacle)
+        return ObstacleCollisionError(
+            f"segment {segment} of the path enters the tube of radius {self.radius}",
+            segment=segment, obstacle=obstacle)
 
     def _nearest_component(self, a, b) -> int:
         segs = self.diagram.segs
@@ -388,7 +417,8 @@ class LinkComplement(SegmentWords):
         return segs.component[int(np.argmin(d))]
 
     def _raw_word(self, path) -> Word:
-        path = _as_path(path)
+        """The word without the collision check (loops built next to the strands)."""
+        path = _as_path(path, (3,))
         if len(path) < 2:
             return Word()
         offsets, letters = self.segment_words(path[:-1], path[1:])
@@ -405,7 +435,6 @@ def _default_radius(diagram: Diagram) -> float:
     cr, segs = diagram.crossings, diagram.segs
     size = 0.02 * segs.scale
     if segs.node_start is not None:   # spatial graph: room for the loops at the vertices
-        from .spatial_graphs import vertex_clearance
         size = min(size, 0.2 * vertex_clearance(segs))
     if len(cr) == 0:
         return size
@@ -413,11 +442,3 @@ def _default_radius(diagram: Diagram) -> float:
                             segs.start[cr.under], segs.end[cr.under])
     return float(min(size, 0.4 * gap.min()))
 
-
-def _as_path(path) -> np.ndarray:
-    p = np.asarray(path, dtype=float)
-    if p.ndim != 2 or p.shape[1] != 3:
-        raise GeometryError(f"a path must be a (T, 3) array, got shape {p.shape}")
-    if not np.all(np.isfinite(p)):
-        raise GeometryError("the path has a non-finite coordinate")
-    return p

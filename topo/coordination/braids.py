@@ -1,16 +1,23 @@
-"""The homomorphism from the coordination space's presentation to the braid group.
+"""Braids of robot motions, and the homomorphism from the coordination space to the braids.
+
+:func:`motion_braid` reads a generic joint motion of N robots as a braid word: project
+to the x-axis; whenever the robots at positions k and k+1 (counted from the left) swap,
+write ``+k`` if the one moving right is the lower one (smaller y), else ``-k``. It shares
+no code with :mod:`topo.coordination.space`. The braid algebra (Artin's faithful action,
+:func:`fpgroups.braids.braid_is_trivial`) is group theory and lives in
+:mod:`fpgroups.braids`.
 
 For each generator ``u = u_{m,p/sigma}`` :func:`generator_loop` builds a closed joint
 motion based at ``BASE`` (robot i at ``(i, -i)``) whose word is exactly ``u``: robots
 rearrange in x while every lower-index robot is above every higher-index one (no
 surface is crossed), robot m passes under robot p with the robots of ``sigma`` on the
 prescribed sides, then everything is undone with m above p. Its braid
-(:func:`topo.braids.motion_braid`, computed without the surfaces) is the image of ``u``.
+(:func:`motion_braid`, computed without the surfaces) is the image of ``u``.
 
 Examples
 --------
 >>> from topo import CoordinationSpace
->>> from topo.coordination_braids import braid_images
+>>> from topo.coordination.braids import braid_images
 >>> braid_images(CoordinationSpace(3))["u12"]
 [1, 1]
 """
@@ -19,12 +26,63 @@ from __future__ import annotations
 
 import numpy as np
 
+import fpgroups as fg
 from fpgroups import Word
 
-from .braids import motion_braid
+from ..errors import DerivationMismatchError, InvalidPathError
 
-__all__ = ["base_point", "generator_loop", "braid_images", "braid_of_word",
+__all__ = ["motion_braid", "base_point", "generator_loop", "braid_images", "braid_of_word",
            "pure_braid_isomorphism"]
+
+
+def motion_braid(path) -> list[int]:
+    """The braid word of a joint polyline (T, N, 2) in general position.
+
+    Raises
+    ------
+    InvalidPathError
+        If the path is not a finite (T, N, 2) array, two swaps happen at the same instant
+        on one segment, or robots share an x-coordinate at a vertex (not general position).
+
+    Examples
+    --------
+    >>> motion_braid([[[0, 0], [1, 1]], [[2, 0], [1, 1]]])   # lower robot passes right
+    [1]
+    """
+    p = np.asarray(path, float)
+    if p.ndim != 3 or p.shape[2] != 2 or len(p) == 0 or not np.isfinite(p).all():
+        raise InvalidPathError(f"a joint path must be a finite (T, N, 2) array, got shape "
+                               f"{p.shape}")
+    n = p.shape[1]
+    order = list(np.argsort(p[0, :, 0], kind="stable"))
+    if len(set(p[0, :, 0])) < n:
+        raise InvalidPathError("robots share an x-coordinate at the first vertex")
+    out = []
+    for s in range(len(p) - 1):
+        a, b = p[s], p[s + 1]
+        events = []
+        for i in range(n):
+            for j in range(i + 1, n):
+                d0 = a[i, 0] - a[j, 0]
+                d1 = b[i, 0] - b[j, 0]
+                if d1 == 0:
+                    raise InvalidPathError(f"robots {i + 1}, {j + 1} share x at vertex {s + 1}")
+                if (d0 > 0) != (d1 > 0):
+                    events.append((d0 / (d0 - d1), i, j))
+        events.sort()
+        for e in range(1, len(events)):
+            if events[e][0] == events[e - 1][0]:
+                raise InvalidPathError(f"two swaps at one instant on segment {s}")
+        for t, i, j in events:
+            pi, pj = order.index(i), order.index(j)
+            if abs(pi - pj) != 1:
+                raise InvalidPathError(f"non-adjacent swap on segment {s}")
+            k = min(pi, pj)
+            left, right = order[k], order[k + 1]
+            y = a[:, 1] + t * (b[:, 1] - a[:, 1])
+            out.append(k + 1 if y[left] < y[right] else -(k + 1))
+            order[k], order[k + 1] = right, left
+    return out
 
 
 def base_point(n: int) -> np.ndarray:
@@ -62,8 +120,8 @@ def braid_images(space) -> dict[str, list[int]]:
     for g, name in enumerate(space.generator_names, start=1):
         loop = generator_loop(space, g)
         w = space.word(loop)
-        if w != Word([g]):
-            raise AssertionError(f"generator loop for {name} has word {w}")
+        if w != Word([g]):   # the construction and the surfaces must agree
+            raise DerivationMismatchError(f"generator loop for {name} has word {w}")
         out[name] = motion_braid(loop)
     return out
 
@@ -95,7 +153,6 @@ def pure_braid_isomorphism(space):
     >>> iso.forward.format()
     'u12 -> A12, u13+ -> A12 A13 A12^-1, u13- -> A13, u23 -> A23'
     """
-    import fpgroups as fg
     n = space.n_robots
     target = fg.examples.pure_braid_group(n)
     sep = "" if n < 10 else "_"

@@ -5,7 +5,7 @@ A segment's projection cuts through the regions of the diagram. In each bounded 
 differ it has crossed ``U_i`` (once, up to pairs that cancel), and contributes ``u_i``
 (upward) or ``u_i^-1`` (downward). Where the segment passes over or under a strand, its
 side is decided by the strand's height there; at the segment's end points, by the
-surface's height function (:meth:`~topo.diagram.Diagram.locate`). Because the letters of
+surface's height function (:meth:`~topo.knots.diagram.Diagram.locate`). Because the letters of
 a piece depend only on its two end states, splitting a segment never changes its word,
 and the word of a path is the free reduction of its segments' letters.
 
@@ -35,12 +35,12 @@ _CLEAR_CELLS = 1 << 22      # cells of the strand-free mask (at most)
 
 class SegmentWords:
     """Mixin: ``segment_words`` for a space with ``frame`` and ``diagram`` (and
-    ``free_segments_indexed`` when its tubes are a :class:`~topo.tubes.TubeIndex`
+    ``free_segments_indexed`` when its tubes are a :class:`~topo.knots.tubes.TubeIndex`
     ``_tube`` in the diagram frame)."""
 
     def free_segments_indexed(self, points, tails, heads) -> np.ndarray:
         """``free_segments(points[tails], points[heads])``, screened once per point
-        (:meth:`topo.tubes.TubeIndex.free_segments_indexed`).
+        (:meth:`topo.knots.tubes.TubeIndex.free_segments_indexed`).
 
         Examples
         --------
@@ -239,7 +239,7 @@ class _StrandCells:
     def pairs(self, xy_a: np.ndarray, xy_b: np.ndarray, ta: np.ndarray, tb: np.ndarray):
         """Candidate pairs ``(row, strand)`` of short segments ``ta[row] -> tb[row]``
         (point indices; end coordinates ``xy_a``, ``xy_b``): exactly the pairs whose
-        closed boxes overlap, as :func:`~topo.crossings.candidate_pairs` finds them."""
+        closed boxes overlap, as :func:`~topo.knots.crossings.candidate_pairs` finds them."""
         W = int(self.shape[1])
         qa = np.c_[np.minimum(self.cx[ta], self.cx[tb]), np.minimum(self.cy[ta], self.cy[tb])]
         qb = np.c_[np.maximum(self.cx[ta], self.cx[tb]), np.maximum(self.cy[ta], self.cy[tb])]
@@ -272,7 +272,7 @@ def segment_letters(D, a: np.ndarray, b: np.ndarray, ends=None, pairs=None
 
     ``ends``, if given, is ``(face_a, above_a, face_b, above_b)``: the end point states
     (:func:`_point_states`) already computed; ``pairs``, the candidate (segment, strand)
-    pairs (those of :func:`~topo.crossings.candidate_pairs`, in any order: events are
+    pairs (those of :func:`~topo.knots.crossings.candidate_pairs`, in any order: events are
     ordered by segment, parameter, then strand).
     """
     N = len(a)

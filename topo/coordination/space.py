@@ -8,7 +8,7 @@ collisions ``x_i = x_j, y_i = y_j`` (its pi_1 is the pure braid group P_N). For 
 
 and one generator per surface. Our '+' means *robot k is to the right* of the pair: the
 opposite of the paper's eq. (3), and the convention under which the paper's explicit
-N = 3 relators hold verbatim (see :mod:`topo.coordination_relators`).
+N = 3 relators hold verbatim (see :mod:`topo.coordination.relators`).
 
 Orientation: the letter ``u_{m,p/sigma}`` is written when robot m passes from the left
 of robot p to its right (``x_m - x_p`` goes from negative to non-negative) while below it
@@ -50,9 +50,12 @@ import numpy as np
 
 from fpgroups import Presentation, Word
 
-from ._csr import as_segments, build_csr
-from .errors import GeometryError, RobotCollisionError
-from ._immutable import restore_slots
+from fpgroups.errors import UnknownGeneratorError
+
+from .._csr import as_segments, build_csr
+from ..errors import InvalidObstacleError, RobotCollisionError
+from ..space import SpaceBase
+from .relators import derived_presentation
 
 __all__ = ["CoordinationSpace", "piece_name"]
 
@@ -75,7 +78,7 @@ def piece_name(m: int, p: int, sigma: tuple[str, ...], n_robots: int) -> str:
     return base + "".join("p" if s == "+" else "m" for s in sigma)
 
 
-class CoordinationSpace:
+class CoordinationSpace(SpaceBase):
     """N point robots on a plane (N >= 2): the paper's presentation of P_N, and path words.
 
     Parameters
@@ -106,7 +109,7 @@ class CoordinationSpace:
 
     def __init__(self, n_robots: int):
         if not isinstance(n_robots, (int, np.integer)) or n_robots < 2:
-            raise GeometryError(f"n_robots must be an integer >= 2, got {n_robots!r}")
+            raise InvalidObstacleError(f"n_robots must be an integer >= 2, got {n_robots!r}")
         n = int(n_robots)
         pieces, base = [], {}
         for m, p in combinations(range(1, n + 1), 2):
@@ -120,19 +123,13 @@ class CoordinationSpace:
                 index.setdefault(names[i][:-1] + ("p" if s[0] == "+" else "m"), i + 1)
         if n == 3:
             index.update({"a": 1, "b": -2, "c": 3, "d": 4})
-        set_ = object.__setattr__
+        set_ = SpaceBase._set
         set_(self, "_n", n)
         set_(self, "_pieces", tuple(pieces))
         set_(self, "_names", names)
         set_(self, "_index", index)
         set_(self, "_pair_base", base)
         set_(self, "_cache", {})
-
-    def __setstate__(self, state):
-        restore_slots(self, state)
-
-    def __setattr__(self, name, value):
-        raise AttributeError(f"CoordinationSpace is immutable: cannot set {name!r}")
 
     def __repr__(self) -> str:
         return f"CoordinationSpace({self._n})"
@@ -173,15 +170,13 @@ class CoordinationSpace:
         try:
             return Word([self._index[name]])
         except KeyError:
-            from fpgroups.errors import UnknownGeneratorError
             raise UnknownGeneratorError(name, self._names) from None
 
     @property
     def presentation(self) -> Presentation:
-        """pi_1 with relators derived from the geometry (see :mod:`topo.coordination_relators`)."""
+        """pi_1 with relators derived from the geometry (see :mod:`topo.coordination.relators`)."""
         pres = self._cache.get("presentation")
         if pres is None:
-            from .coordination_relators import derived_presentation
             pres = derived_presentation(self)
             self._cache["presentation"] = pres
         return pres
@@ -283,8 +278,8 @@ class CoordinationSpace:
         ------
         RobotCollisionError
             Names the first segment on which two robots meet, and the pair (1-based).
-        GeometryError
-            If ``path`` does not have shape (T, N, 2).
+        InvalidPathError
+            If ``path`` is not a non-empty, finite (T, N, 2) array.
 
         Examples
         --------
@@ -294,18 +289,20 @@ class CoordinationSpace:
         >>> space.presentation.format(space.word(loop))
         'u12'
         """
-        p = np.asarray(path, dtype=float)
-        if p.ndim != 3 or p.shape[1:] != (self._n, 2) or len(p) == 0:
-            raise GeometryError(
-                f"a joint path must have shape (T, {self._n}, 2), got {p.shape}")
-        q, r = (p, p) if len(p) == 1 else (p[:-1], p[1:])
-        hits = self.collisions(q, r)
-        if hits.any():
-            k, pair = np.argwhere(hits)[0]
-            i, j = self.obstacles[pair]
-            raise RobotCollisionError(
-                f"robots {i} and {j} collide on segment {k} "
-                f"({q[k].tolist()} -> {r[k].tolist()})", int(k), (i, j))
-        if len(p) == 1:
-            return Word()
-        return Word(self.segment_words(q, r)[1].tolist())
+        return super().word(path)
+
+    def _path_shape(self) -> tuple[int, ...]:
+        return (self._n, 2)
+
+    def _first_collision(self, starts, ends):
+        hits = self.collisions(starts, ends)
+        if not hits.any():
+            return None
+        k, pair = np.argwhere(hits)[0]
+        return int(k), self.obstacles[pair]
+
+    def _collision_error(self, starts, ends, segment, obstacle, single_point=False):
+        i, j = obstacle
+        return RobotCollisionError(
+            f"robots {i} and {j} collide on segment {segment} "
+            f"({starts[segment].tolist()} -> {ends[segment].tolist()})", segment, (i, j))

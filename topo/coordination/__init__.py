@@ -1,0 +1,16 @@
+"""The coordination space of N point robots on a plane (section 4 of the paper).
+
+- :mod:`topo.coordination.space`: :class:`CoordinationSpace`, its surfaces and path words;
+- :mod:`topo.coordination.relators`: the relators derived from the geometry and the
+  paper's formulas, cross-checked;
+- :mod:`topo.coordination.braids`: :func:`motion_braid` (the braid of a joint motion)
+  and the homomorphism to the pure braid group (the braid algebra itself is
+  :mod:`fpgroups.braids`).
+"""
+
+from .space import CoordinationSpace, piece_name
+from .relators import derived_presentation, paper_relators
+from .braids import braid_images, motion_braid, pure_braid_isomorphism
+
+__all__ = ["CoordinationSpace", "piece_name", "derived_presentation", "paper_relators",
+           "motion_braid", "braid_images", "pure_braid_isomorphism"]
