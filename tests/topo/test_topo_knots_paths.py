@@ -251,11 +251,10 @@ def test_trefoil_dehn_presentation_is_recognized_as_t23():
 
 
 def test_torus_knot_demo_runs():
+    # no timeout and no skip: a slow demo must not pass as a skip (the durations report
+    # shows its time), and a broken one fails here
     root = Path(__file__).resolve().parents[2]
-    try:
-        out = subprocess.run([sys.executable, "-m", "planning", "demo", "torus-knot", "--k", "3"],
-                             cwd=root, capture_output=True, text=True, timeout=60)
-    except subprocess.TimeoutExpired:
-        pytest.skip("the torus-knot demo took more than 60 s on this machine")
+    out = subprocess.run([sys.executable, "-m", "planning", "demo", "torus-knot", "--k", "3"],
+                         cwd=root, capture_output=True, text=True)
     assert out.returncode == 0, out.stderr[-2000:]
     assert out.stdout.strip()

@@ -4,11 +4,12 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import assume, given, settings, strategies as st
 
 from fpgroups import Word
 from topo import PlanarSpace
-from topo.errors import GeometryError, ObstacleCollisionError, TopoError
+from topo.errors import (GeometryError, InvalidObstacleError, InvalidPathError,
+                         ObstacleCollisionError, TopoError)
 
 SPACE = PlanarSpace(polygons=[[[0, 0], [2, 0], [2, 1], [1, 1], [1, 2], [0, 2]]],
                     disks=[((5.0, 1.0), 1.0), ((9.0, -2.0), 1.5)])
@@ -54,17 +55,24 @@ def test_collision_error_names_segment_and_obstacle():
 
 @pytest.mark.parametrize("bad", [np.zeros((3, 3)), np.zeros((0, 2)), [[0, np.nan]]])
 def test_bad_path_shapes(bad):
-    with pytest.raises(GeometryError):
+    with pytest.raises(InvalidPathError) as e:
         SPACE.word(bad)
+    assert isinstance(e.value, GeometryError) and isinstance(e.value, ValueError)
 
 
 def test_bad_obstacles():
-    with pytest.raises(GeometryError):
+    with pytest.raises(InvalidObstacleError, match="disk 0"):
         PlanarSpace(disks=[((0, 0), -1)])
-    with pytest.raises(GeometryError):
+    with pytest.raises(InvalidObstacleError, match="polygon 0"):
         PlanarSpace(polygons=[[[0, 0], [1, 1]]])
-    with pytest.raises(GeometryError):
+    with pytest.raises(InvalidObstacleError, match="representative point"):
         PlanarSpace(disks=[((0, 0), 1)], representatives=[[3, 3]])
+    with pytest.raises(InvalidObstacleError, match="direction"):
+        PlanarSpace(disks=[((0, 0), 1)], direction=(0, 0))
+    with pytest.raises(InvalidPathError, match=r"shape \(m, 2\)"):
+        SPACE.free_points([1, 2])
+    with pytest.raises(InvalidPathError, match="finite"):
+        SPACE.segment_words([[0, 0]], [[np.inf, 0]])
 
 
 def test_vertically_aligned_obstacles_get_tilted_rays():
@@ -100,8 +108,8 @@ def test_free_points_and_segments_against_sampling():
 def test_concatenated_segment_letters_are_the_path_word(path):
     off, let = letters_of(SPACE, path)
     assert off[0] == 0 and off[-1] == len(let) and np.all(np.diff(off) >= 0)
-    if SPACE.free_segments(path[:-1], path[1:]).all():
-        assert Word(let.tolist()) == SPACE.word(path)
+    assume(SPACE.free_segments(path[:-1], path[1:]).all())
+    assert Word(let.tolist()) == SPACE.word(path)
 
 
 @settings(max_examples=80, deadline=None)
@@ -121,8 +129,7 @@ def test_splitting_and_reversing(path, data):
 @given(paths)
 def test_loop_exponent_sums_are_winding_numbers(path):
     loop = np.vstack([path, path[:1]])
-    if not SPACE.free_segments(loop[:-1], loop[1:]).all():
-        return
+    assume(SPACE.free_segments(loop[:-1], loop[1:]).all())
     sums = SPACE.word(loop).exponent_sums(3)
     assert list(sums) == [winding(loop, c) for c in SPACE.representatives]
 
