@@ -216,10 +216,6 @@ class PlanarSpace(SpaceBase):
                 free &= ~points_in_polygon(p, np.array(o.vertices))
         return free
 
-    def free_segments(self, starts, ends) -> np.ndarray:
-        """True where the closed segment avoids every (closed) obstacle."""
-        return ~self.obstacle_hits(starts, ends).any(axis=1)
-
     # -- words ---------------------------------------------------------------------
     def segment_words(self, starts, ends) -> tuple[np.ndarray, np.ndarray]:
         """Signed ray crossings of many segments at once, in CSR layout.

@@ -150,11 +150,14 @@ class Space(Protocol):
 class SpaceBase:
     """The shared part of the spaces: :meth:`word`, immutability and pickling.
 
-    A subclass provides ``segment_words``, ``free_points``, ``free_segments``,
-    ``presentation`` and ``obstacles``, sets its attributes in ``__init__`` with
-    :meth:`_set` (ordinary assignment raises ``AttributeError``), and says how paths
-    look and how collisions are found by overriding the hooks :meth:`_path_shape`,
-    :meth:`_first_collision` and :meth:`_collision_error` where the defaults do not fit.
+    A subclass provides ``segment_words``, ``presentation``, ``obstacles`` and either
+    ``obstacle_hits(starts, ends)`` (an (m, n_obstacles) boolean array: segment k meets
+    closed obstacle i), from which :meth:`free_points`, :meth:`free_segments` and the
+    collision check of :meth:`word` follow, or its own versions of those. It sets its
+    attributes in ``__init__`` with :meth:`_set` (ordinary assignment raises
+    ``AttributeError``), and says how points look and how collisions are reported by
+    overriding the hooks :meth:`_path_shape`, :meth:`_first_collision` and
+    :meth:`_collision_error` where the defaults do not fit.
     Instances pickle (for process pools and Dask): :meth:`__setstate__` restores slots
     and ``__dict__`` entries past the blocked ``__setattr__``.
     """
@@ -182,6 +185,25 @@ class SpaceBase:
         for mapping in (dict_state, slot_state):
             for name, value in (mapping or {}).items():
                 object.__setattr__(self, name, value)
+
+    # -- free space ----------------------------------------------------------------------
+    def free_points(self, points) -> np.ndarray:
+        """True where a point lies outside every closed obstacle; see :meth:`Space.free_points`.
+
+        Raises
+        ------
+        InvalidPathError
+            If ``points`` does not have shape ``(m, *P)``.
+        """
+        p = np.asarray(points, dtype=float)
+        if p.ndim != 1 + len(self._path_shape()) or p.shape[1:] != self._path_shape():
+            dims = ", ".join(map(str, self._path_shape()))
+            raise InvalidPathError(f"points must have shape (m, {dims}), got {p.shape}")
+        return ~self.obstacle_hits(p, p).any(axis=1)
+
+    def free_segments(self, starts, ends) -> np.ndarray:
+        """True where the closed segment avoids every closed obstacle."""
+        return ~self.obstacle_hits(starts, ends).any(axis=1)
 
     # -- path words --------------------------------------------------------------------
     def word(self, path) -> Word:

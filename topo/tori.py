@@ -37,7 +37,7 @@ from fpgroups import Presentation, Word
 from ._csr import as_segments, build_csr
 from ._geometry2d import (points_in_polygon, points_strictly_in_polygon,
                           segments_cross_boundary, segments_hit_polygon)
-from .errors import InvalidObstacleError, InvalidPathError
+from .errors import InvalidObstacleError
 from .space import SpaceBase
 
 __all__ = ["TorusSpace", "SolidTorus", "SlabHandlebody"]
@@ -137,17 +137,6 @@ class TorusSpace(SpaceBase):
         cols = [_segments_hit_torus(a, b, t) for t in self._tori]
         cols += [_segments_hit_slab(a, b, s) for s in self._slabs]
         return np.stack(cols, axis=1) if cols else np.zeros((len(a), 0), bool)
-
-    def free_points(self, points) -> np.ndarray:
-        """True where a point lies outside every closed obstacle."""
-        p = np.asarray(points, float)
-        if p.ndim != 2 or p.shape[1] != 3:
-            raise InvalidPathError(f"points must have shape (m, 3), got {p.shape}")
-        return self.free_segments(p, p)
-
-    def free_segments(self, starts, ends) -> np.ndarray:
-        """True where the closed segment avoids every closed obstacle."""
-        return ~self.obstacle_hits(starts, ends).any(axis=1)
 
     # -- words ---------------------------------------------------------------------
     def segment_words(self, starts, ends) -> tuple[np.ndarray, np.ndarray]:

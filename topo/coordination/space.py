@@ -202,14 +202,8 @@ class CoordinationSpace(SpaceBase):
             out[:, q] = (cross == 0) & (dot <= 0)
         return out
 
-    def free_points(self, points) -> np.ndarray:
-        """True where no two robots coincide; ``points`` has shape (m, N, 2)."""
-        p = np.asarray(points, float)
-        return ~self.collisions(p, p).any(axis=1)
-
-    def free_segments(self, starts, ends) -> np.ndarray:
-        """True where no two robots meet along the straight joint segment."""
-        return ~self.collisions(starts, ends).any(axis=1)
+    #: The obstacles are the collisions (``free_points``, ``free_segments`` follow).
+    obstacle_hits = collisions
 
     # -- words -------------------------------------------------------------------------
     def segment_words(self, starts, ends) -> tuple[np.ndarray, np.ndarray]:
@@ -294,15 +288,8 @@ class CoordinationSpace(SpaceBase):
     def _path_shape(self) -> tuple[int, ...]:
         return (self._n, 2)
 
-    def _first_collision(self, starts, ends):
-        hits = self.collisions(starts, ends)
-        if not hits.any():
-            return None
-        k, pair = np.argwhere(hits)[0]
-        return int(k), self.obstacles[pair]
-
     def _collision_error(self, starts, ends, segment, obstacle, single_point=False):
-        i, j = obstacle
+        i, j = self.obstacles[obstacle]
         return RobotCollisionError(
             f"robots {i} and {j} collide on segment {segment} "
             f"({starts[segment].tolist()} -> {ends[segment].tolist()})", segment, (i, j))
