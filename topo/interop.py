@@ -257,7 +257,7 @@ def _closed_polygon(c, i: int) -> np.ndarray:
 
 def _lift(pos: np.ndarray, arrows, crossings, height: float, size: float) -> list:
     # plink's positions are used as they are (x right, y up; over = larger z): with this,
-    # linking numbers of the polygons equal spherogram's (tests/test_interop_topo.py)
+    # linking numbers of the polygons equal spherogram's (tests/topo/test_interop_topo.py)
     step = np.diff(np.unique(pos[:, 0]))
     unit = float(step.min()) if step.size else 1.0
     over: dict[int, list] = {}

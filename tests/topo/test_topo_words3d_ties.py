@@ -13,7 +13,7 @@ _K = {}
 
 
 def _trefoil_handcuff():
-    """A spatial graph (as in tests/test_topo_spatial_graphs.py): trefoil loop, bridge,
+    """A spatial graph (as in tests/topo/test_topo_spatial_graphs.py): trefoil loop, bridge,
     round loop."""
     T = kc.trefoil(sigma=0)[0] + [-5.0, 0.0, 0.0]
     T = np.roll(T, -int(np.argmax(T[:, 0])), axis=0)
