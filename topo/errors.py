@@ -50,8 +50,9 @@ class GeometryError(TopoError, ValueError):
 
 class InvalidObstacleError(GeometryError):
     """Obstacles cannot be built as given: malformed polygons, disks, tori, slabs, link
-    components or graph edges; obstacles that meet; a representative point, ray direction
-    or tube radius that does not fit them; a robot count below 2."""
+    components, graph edges or files and PD codes describing them; obstacles that meet;
+    a representative point, ray or projection direction, or tube radius that does not fit
+    them; a robot count below 2."""
 
 
 class InvalidPathError(GeometryError):

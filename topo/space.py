@@ -54,11 +54,12 @@ class Space(Protocol):
         relators the geometry gives (none for the free groups of planar obstacles and
         unlinked tori; one per crossing for a link; the paper's relators for robots).
     obstacles : tuple
-        The obstacles, in the order their indices are reported in
-        :class:`~topo.errors.ObstacleCollisionError` (``.obstacle``): for example
-        :class:`~topo.planar.Disk` and :class:`~topo.planar.Polygon` objects, the closed
-        polygons of a link, or the robot pairs ``(i, j)`` whose collisions are the
-        obstacles of a coordination space.
+        The obstacles: :class:`~topo.planar.Polygon` and :class:`~topo.planar.Disk`
+        objects, solid tori and slabs, the closed polygons of a link, or the robot pairs
+        ``(i, j)`` whose collisions are the obstacles of a coordination space. The
+        ``.obstacle`` of an :class:`~topo.errors.ObstacleCollisionError` is an index into
+        this tuple (for robots, the pair itself, as a
+        :class:`~topo.errors.RobotCollisionError`).
     """
 
     @property

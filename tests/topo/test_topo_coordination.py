@@ -108,7 +108,6 @@ def test_circling_maps_to_the_pair_generator_in_h1(i, j):
     n = 4
     base = np.array([[3.0 * k, 0.3 * k] for k in range(1, n + 1)])
     theta = np.linspace(0, 2 * np.pi, 40) + 0.01
-    loop = np.repeat(base[None], len(theta), axis=0)
     ci = base[i - 1]
     # robot j goes to a point right next to robot i (above everyone), circles, returns
     approach = np.array([ci[0] + 0.5, 50.0])
