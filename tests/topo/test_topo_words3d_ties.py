@@ -1,4 +1,4 @@
-"""The tie rule of :mod:`topo.words3d`: a segment through a crossing point (meeting the
+"""The tie rule of :mod:`topo.knots.words3d`: a segment through a crossing point (meeting the
 crossing's vertical segment, or passing above or below it) gets the word of the nearby
 segment pushed to its right, in the plain and the indexed code paths, and splitting it
 (away from the crossing) does not change its word."""
@@ -13,7 +13,7 @@ _K = {}
 
 
 def _trefoil_handcuff():
-    """A spatial graph (as in tests/test_topo_spatial_graphs.py): trefoil loop, bridge,
+    """A spatial graph (as in tests/topo/test_topo_spatial_graphs.py): trefoil loop, bridge,
     round loop."""
     T = kc.trefoil(sigma=0)[0] + [-5.0, 0.0, 0.0]
     T = np.roll(T, -int(np.argmax(T[:, 0])), axis=0)

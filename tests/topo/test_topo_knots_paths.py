@@ -217,7 +217,7 @@ def test_a_path_that_dips_under_a_crossing_and_comes_back_is_trivial():
     routes on either side (around the vertical segment) it is a relator, trivial in G.
 
     (A route through the crossing point itself meets the vertical segment; the tie rule
-    of ``topo.words3d`` counts it as pushed to its right, tested in
+    of ``topo.knots.words3d`` counts it as pushed to its right, tested in
     ``test_topo_words3d_ties.py``.)"""
     K = _space("trefoil")
     s = K.solver()
@@ -251,11 +251,10 @@ def test_trefoil_dehn_presentation_is_recognized_as_t23():
 
 
 def test_torus_knot_demo_runs():
-    root = Path(__file__).resolve().parents[1]
-    try:
-        out = subprocess.run([sys.executable, "-m", "planning", "demo", "torus-knot", "--k", "3"],
-                             cwd=root, capture_output=True, text=True, timeout=60)
-    except subprocess.TimeoutExpired:
-        pytest.skip("the torus-knot demo took more than 60 s on this machine")
+    # no timeout and no skip: a slow demo must not pass as a skip (the durations report
+    # shows its time), and a broken one fails here
+    root = Path(__file__).resolve().parents[2]
+    out = subprocess.run([sys.executable, "-m", "planning", "demo", "torus-knot", "--k", "3"],
+                         cwd=root, capture_output=True, text=True)
     assert out.returncode == 0, out.stderr[-2000:]
     assert out.stdout.strip()
