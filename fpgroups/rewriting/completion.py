@@ -1,11 +1,12 @@
 """The Knuth-Bendix completion engine: a resumable runner over internal words.
 
 :class:`KnuthBendix` completes the rewriting system of a group presentation under a
-reduction ordering. It follows the runner contract of libsemigroups: :meth:`run_for`,
-:meth:`run_until`, :meth:`run`, and the states ``finished`` / ``stopped_by``. Completion
-need not terminate (whether a finite confluent system exists is undecidable), so every
-run is bounded by time, rule count or rule length, and a run stopped by a bound never
-reports ``confluent``.
+reduction ordering. It is a :class:`~fpgroups._runner.Runner` (the contract of
+libsemigroups): :meth:`~fpgroups._runner.Runner.run_for`,
+:meth:`~fpgroups._runner.Runner.run_until`, :meth:`~fpgroups._runner.Runner.run`, and the
+states ``finished`` / ``stopped_by``. Completion need not terminate (whether a finite
+confluent system exists is undecidable), so every run is bounded by time, steps, rule
+count or rule length, and a run stopped by a bound never reports ``confluent``.
 
 The procedure (Sims, *Computation with finitely presented groups*, section 2.5):
 
@@ -21,9 +22,9 @@ The procedure (Sims, *Computation with finitely presented groups*, section 2.5):
 ``confluent`` is True only when every rule has been processed, no equation is pending and
 no equation was set aside for exceeding ``max_length``.
 
-A time budget is honoured inside long steps too: rewriting a long word, forming the
-critical pairs of a long rule and interreduction read the clock as they go, and a step
-cut by the deadline resumes where it stopped (a partly rewritten word is equal to the
+A time or step budget is honoured inside long steps too: rewriting a long word, forming
+the critical pairs of a long rule and interreduction check it as they go, and a step
+cut by the budget resumes where it stopped (a partly rewritten word is equal to the
 original in the group, so keeping it loses nothing). On ``<a | a^1000>`` a 0.5 s budget
 used to take 37 s (one step rewrote a 2000-letter overlap under a 500-letter rule).
 
@@ -46,9 +47,10 @@ from __future__ import annotations
 
 import heapq
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Iterator
 from typing import Any
 
+from .._runner import OutOfBudget, Runner
 from ..errors import FPGroupsError
 from ..presentation import Presentation
 from .orderings import Ordering, as_ordering, encode
@@ -58,14 +60,17 @@ __all__ = ["KnuthBendix", "reduce_with_trie"]
 _RHS = ""  # the trie key holding a rule's right side (no letter is the empty string)
 
 
-class _OutOfTime(Exception):
-    """A long step passed the run's deadline; ``word`` (equal to the input in the group,
-    its first ``irreducible`` letters irreducible) lets the step resume later."""
+class _OutOfTime(OutOfBudget):
+    """A long step ran out of the run's budget; ``word`` (equal to the input in the group,
+    its first ``irreducible`` letters irreducible) lets the step resume later; ``letters``
+    is how many letters were rewritten before it stopped (the work done)."""
 
-    def __init__(self, word: str = "", irreducible: int = 0):
-        super().__init__("deadline")
+    def __init__(self, word: str = "", irreducible: int = 0, reason: str = "time",
+                 letters: int = 0):
+        super().__init__(reason)
         self.word = word
         self.irreducible = irreducible
+        self.letters = letters
 
 
 def reduce_with_trie(root: dict, s: str, deadline: float | None = None,
@@ -86,19 +91,44 @@ def reduce_with_trie(root: dict, s: str, deadline: float | None = None,
     >>> reduce_with_trie(root, "aab")
     'ac'
     """
+    if deadline is None:
+        return _rewrite(root, s, irreducible, None, None)[0]
+    return _rewrite(root, s, irreducible, deadline, None)[0]
+
+
+def _rewrite(root: dict, s: str, irreducible: int, deadline: float | None,
+             max_letters: int | None) -> tuple[str, int]:
+    """:func:`reduce_with_trie` with a work budget: ``(word, letters rewritten)``.
+
+    The budget is exact: ``_OutOfTime(reason='steps')`` is raised after exactly
+    ``max_letters`` letters, so a run cut into slices stops at the same points (and, the
+    rewriting being resumable, ends in the same state) as one run. The clock is read
+    every 256 letters.
+    """
     stack: list[str] = list(s[:irreducible])
     push = stack.append
     inp = list(s[irreducible:])
     inp.reverse()
     pop = inp.pop
     extend = inp.extend
-    tick = -1 if deadline is None else 256   # -1 never counts down to 0
+    if deadline is None and max_letters is None:
+        chunk = -1   # never counts down to 0
+    else:
+        chunk = 256 if max_letters is None else min(256, max_letters)
+    tick = chunk
+    done = 0
     while inp:
-        tick -= 1
         if not tick:
-            if time.perf_counter() > deadline:
-                raise _OutOfTime("".join(stack) + "".join(reversed(inp)), len(stack))
-            tick = 256
+            done += chunk
+            if max_letters is not None and done >= max_letters:
+                raise _OutOfTime("".join(stack) + "".join(reversed(inp)), len(stack),
+                                 "steps", done)
+            if deadline is not None and time.perf_counter() > deadline:
+                raise _OutOfTime("".join(stack) + "".join(reversed(inp)), len(stack),
+                                 "time", done)
+            chunk = 256 if max_letters is None else min(256, max_letters - done)
+            tick = chunk
+        tick -= 1
         c = pop()
         push(c)
         node = root.get(c)
@@ -113,11 +143,11 @@ def reduce_with_trie(root: dict, s: str, deadline: float | None = None,
             if i < 0:
                 break
             node = node.get(stack[i])
-    return "".join(stack)
+    return "".join(stack), done + chunk - tick
 
 
-class KnuthBendix:
-    """Resumable Knuth-Bendix completion for a group presentation.
+class KnuthBendix(Runner):
+    """Resumable Knuth-Bendix completion for a group presentation (a :class:`~fpgroups._runner.Runner`).
 
     Parameters
     ----------
@@ -125,18 +155,40 @@ class KnuthBendix:
     ordering : Ordering, str or sequence, optional
         See :func:`fpgroups.rewriting.orderings.as_ordering` (default: shortlex ``a A b B ...``).
     max_rules : int, optional
-        Stop when the system has more rules than this.
+        Stop when the system has more rules than this (``stopped_by='max_rules'``; checked
+        after every rule added).
     max_length : int, optional
         Set aside equations whose left side is longer than this (then the result cannot be
-        confluent unless they become joinable).
+        confluent unless they become joinable; the run can still finish).
 
-    Warnings
+    Notes
+    -----
+    ``stopped_by`` is ``'finished'``, ``'time'``, ``'steps'``, ``'predicate'`` or
+    ``'max_rules'`` (see :mod:`fpgroups._runner`). A step is one unit of work: a letter
+    rewritten, a processed rule examined for an overlap, a rule scanned in
+    interreduction, an equation or rule taken from a queue. Runs bounded by steps stop at
+    the same point on every machine; a run cut into slices (by steps or by time) ends in
+    the same state as one run, because a step cut short resumes where it stopped.
+
+    .. warning:: Completion need not terminate (whether a finite confluent system exists
+       for a given ordering is undecidable): always run with a time, step or rule bound.
+
+    Examples
     --------
-    Termination is undecidable: always run with a time or rule bound.
+    >>> import fpgroups as fg
+    >>> kb = KnuthBendix(fg.examples.get("B3").presentation)
+    >>> kb.run(max_steps=200)
+    >>> kb.stopped_by, kb.finished
+    ('steps', False)
+    >>> kb = KnuthBendix(fg.Presentation.parse("<a, b | a^2, b^3, (a b)^2>"))
+    >>> kb.run_for(1.0)
+    >>> kb.stopped_by, kb.confluent, len(kb.rules)
+    ('finished', True, 8)
     """
 
     def __init__(self, presentation: Presentation, ordering: Any = None,
                  max_rules: int | None = None, max_length: int | None = None):
+        super().__init__()
         if not isinstance(presentation, Presentation):
             raise FPGroupsError("knuth_bendix needs an fpgroups.Presentation, got "
                                 f"{type(presentation).__name__}")
@@ -157,16 +209,16 @@ class KnuthBendix:
         self._heap: list = []
         self._seq = 0
         self._processed: set[str] = set()
-        self._by_first: dict[str, set[str]] = {}
-        self._by_last: dict[str, set[str]] = {}
+        # processed left sides by first and last letter: dicts, not sets, so that the
+        # critical pairs come in an order that does not depend on string hashing
+        # (PYTHONHASHSEED), and every process completes the same way
+        self._by_first: dict[str, dict[str, None]] = {}
+        self._by_last: dict[str, dict[str, None]] = {}
         self._deferred: list[tuple[str, str]] = []
         self._pending: list[list] = []    # equations [u, ku, v, kv] (prefixes irreducible)
         self._stale: dict[str, int] = {}   # rules whose right side must be re-reduced
         self._overlaps: Iterator | None = None  # the critical pairs being formed
         self._pairs_so_far: list | None = None
-        self._deadline: float | None = None
-        self.stopped_by: str | None = None
-        self.elapsed = 0.0
         self.n_pairs = 0
         for k in range(2 * n):  # inverse rules: their mutual overlaps are trivial
             lhs = chr(k) + chr(k ^ 1)
@@ -196,72 +248,27 @@ class KnuthBendix:
         return reduce_with_trie(self._trie, s)
 
     # -- runner contract ---------------------------------------------------------------
-    def run_for(self, seconds: float) -> None:
-        """Run for at most ``seconds`` (resumable)."""
-        self.run_until(None, seconds)
+    def _bound(self) -> str | None:
+        if self.max_rules is not None and len(self.rules) > self.max_rules:
+            return "max_rules"
+        return None
 
-    def run(self, max_seconds: float | None = None) -> None:
-        """Run until finished, or until a bound (``max_seconds``, rules, length) stops it."""
-        self.run_until(None, max_seconds)
-
-    def run_until(self, stop: Callable[["KnuthBendix"], bool] | None,
-                  max_seconds: float | None = None,
-                  progress: Callable[["KnuthBendix"], None] | None = None) -> None:
-        """Run until finished, ``stop(self)`` is true, or ``max_seconds`` have passed.
-
-        ``stopped_by`` is then None (finished), 'stop', 'max_seconds', 'max_rules' or
-        'max_length'. The deadline is also checked inside long steps (rewriting a long
-        word, forming the critical pairs of a long rule, interreduction), which then
-        resume where they stopped on the next run.
-        """
-        start = time.perf_counter()
-        deadline = None if max_seconds is None else start + max_seconds
-        self._deadline = deadline
-        self.stopped_by = None
-        heap = self._heap
-        rules = self.rules
-        last_progress = start
-        try:
-            while not self.finished:
-                if deadline is not None and time.perf_counter() >= deadline:
-                    self.stopped_by = "max_seconds"
-                    break
-                if self.max_rules is not None and len(rules) > self.max_rules:
-                    self.stopped_by = "max_rules"
-                    break
-                if stop is not None and stop(self):
-                    self.stopped_by = "stop"
-                    break
-                if self._overlaps is not None:
-                    self._form_pairs()
-                elif self._pending or self._stale:
-                    self._drain()
-                else:
-                    _, _, lhs = heapq.heappop(heap)
-                    if lhs in rules and lhs not in self._processed:
-                        self._mark_processed(lhs)
-                        self._overlaps = self._critical_pairs(lhs)
-                if progress is not None:
-                    now = time.perf_counter()
-                    if now - last_progress > 0.2:
-                        progress(self)
-                        last_progress = now
-        except _OutOfTime:
-            self.stopped_by = "max_seconds"
-        finally:
-            self._deadline = None
-        if self.finished and self.stopped_by is None and self._deferred_unresolved():
-            self.stopped_by = "max_length"
-        self.elapsed += time.perf_counter() - start
+    def _step(self) -> None:
+        if self._overlaps is not None:
+            self._form_pairs()
+        elif self._pending or self._stale:
+            self._drain()
+        else:
+            _, _, lhs = heapq.heappop(self._heap)
+            self.steps += 1
+            if lhs in self.rules and lhs not in self._processed:
+                self._mark_processed(lhs)
+                self._overlaps = self._critical_pairs(lhs)
 
     # -- completion ------------------------------------------------------------------------
-    def _check_clock(self) -> None:
-        if self._deadline is not None and time.perf_counter() > self._deadline:
-            raise _OutOfTime
-
-    def _critical_pairs(self, lhs: str) -> Iterator[list]:
-        """The overlaps of ``lhs`` with the processed rules, one position at a time (the
-        rules do not change while this generator is pending)."""
+    def _critical_pairs(self, lhs: str) -> Iterator[tuple[int, list]]:
+        """The overlaps of ``lhs`` with the processed rules, one position at a time, with
+        the number of rules examined (the rules do not change while this is pending)."""
         rules = self.rules
         rhs = rules[lhs]
         n = len(lhs)
@@ -270,22 +277,25 @@ class KnuthBendix:
         for p in range(1, n):
             tail = lhs[p:]
             t = n - p
-            yield [(rhs + m[t:], lhs[:p] + rules[m]) for m in by_first.get(lhs[p], ())
-                   if len(m) > t and m.startswith(tail)]
+            ms = by_first.get(lhs[p], ())
+            yield len(ms) + 1, [(rhs + m[t:], lhs[:p] + rules[m]) for m in ms
+                                if len(m) > t and m.startswith(tail)]
         # M then lhs: a proper suffix of M is a proper prefix of lhs (M == lhs done above)
         for k in range(1, n):
             head = lhs[:k]
-            yield [(rules[m] + lhs[k:], m[:-k] + rhs) for m in by_last.get(lhs[k - 1], ())
-                   if m != lhs and len(m) > k and m.endswith(head)]
+            ms = by_last.get(lhs[k - 1], ())
+            yield len(ms) + 1, [(rules[m] + lhs[k:], m[:-k] + rhs) for m in ms
+                                if m != lhs and len(m) > k and m.endswith(head)]
 
     def _form_pairs(self) -> None:
         """Collect the pending rule's critical pairs (resumable), then queue them."""
         if self._pairs_so_far is None:
             self._pairs_so_far = []
         pairs = self._pairs_so_far
-        for chunk in self._overlaps:
+        for cost, chunk in self._overlaps:
             pairs += chunk
-            self._check_clock()
+            self.steps += cost
+            self._check_budget()
         self._overlaps = None
         self._pairs_so_far = None
         self.n_pairs += len(pairs)
@@ -296,6 +306,17 @@ class KnuthBendix:
         # [u, ku, v, kv]: u[:ku] and v[:kv] are known to be irreducible
         self._pending.extend([u, 0, v, 0] for u, v in reversed(equations))
 
+    def _reduce_counted(self, s: str, irreducible: int) -> str:
+        """Rewrite under the run's budget, counting the letters as steps."""
+        try:
+            word, letters = _rewrite(self._trie, s, irreducible, self._deadline,
+                                     self._steps_left())
+        except _OutOfTime as out:
+            self.steps += out.letters
+            raise
+        self.steps += letters
+        return word
+
     def _drain(self) -> None:
         """Add the pending equations (shortest first) with interreduction; resumable: an
         interrupted rewriting keeps its partial result, which is equal in the group."""
@@ -303,17 +324,13 @@ class KnuthBendix:
         key = self._key
         rules = self.rules
         stale = self._stale
-        deadline = self._deadline
-        clock = time.perf_counter
-        trie = self._trie
         while stack or stale:
-            if deadline is not None and clock() > deadline:
-                raise _OutOfTime
+            self._check_budget()
             if stale:  # re-reduce right sides before the next equation
                 lhs, k = next(iter(stale.items()))
                 if lhs in rules:
                     try:
-                        new = reduce_with_trie(self._trie, rules[lhs], deadline, k)
+                        new = self._reduce_counted(rules[lhs], k)
                     except _OutOfTime as out:
                         rules[lhs] = out.word
                         self._node(lhs)[_RHS] = out.word
@@ -322,20 +339,22 @@ class KnuthBendix:
                     rules[lhs] = new
                     self._node(lhs)[_RHS] = new
                 del stale[lhs]
+                self.steps += 1
                 continue
             eq = stack[-1]
             try:
                 if eq[1] < len(eq[0]):
-                    eq[0] = reduce_with_trie(trie, eq[0], deadline, eq[1])
+                    eq[0] = self._reduce_counted(eq[0], eq[1])
                     eq[1] = len(eq[0])
                 if eq[3] < len(eq[2]):
-                    eq[2] = reduce_with_trie(trie, eq[2], deadline, eq[3])
+                    eq[2] = self._reduce_counted(eq[2], eq[3])
                     eq[3] = len(eq[2])
             except _OutOfTime as out:
                 side = 0 if eq[1] < len(eq[0]) else 2
                 eq[side], eq[side + 1] = out.word, out.irreducible
                 raise
             stack.pop()
+            self.steps += 1
             u, v = eq[0], eq[2]
             if u == v:
                 continue
@@ -349,12 +368,18 @@ class KnuthBendix:
             self._seq += 1
             heapq.heappush(self._heap, (len(u) + len(v), self._seq, u))
             # interreduce: remove rules containing u on the left, re-reduce right sides
+            self.steps += len(rules)
             for lhs in [m for m in rules if u in m and m != u]:
                 stack.append([lhs, 0, rules[lhs], 0])
                 self._remove(lhs)
             for lhs, rhs in rules.items():
                 if len(rhs) >= len(u) and u in rhs:
                     stale[lhs] = 0
+            # the rule bound is checked after every rule, so that a run cut into slices
+            # meets it at the same point as one run
+            bound = self._bound()
+            if bound is not None:
+                raise OutOfBudget(bound)
 
     def _node(self, lhs: str) -> dict:
         node = self._trie
@@ -383,13 +408,13 @@ class KnuthBendix:
             del parent[c]
         if lhs in self._processed:
             self._processed.discard(lhs)
-            self._by_first[lhs[0]].discard(lhs)
-            self._by_last[lhs[-1]].discard(lhs)
+            del self._by_first[lhs[0]][lhs]
+            del self._by_last[lhs[-1]][lhs]
 
     def _mark_processed(self, lhs: str) -> None:
         self._processed.add(lhs)
-        self._by_first.setdefault(lhs[0], set()).add(lhs)
-        self._by_last.setdefault(lhs[-1], set()).add(lhs)
+        self._by_first.setdefault(lhs[0], {})[lhs] = None
+        self._by_last.setdefault(lhs[-1], {})[lhs] = None
 
     def inverse(self, s: str) -> str:
         """The inverse of an internal word."""

@@ -35,6 +35,7 @@ from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from typing import Any
 
+from .._runner import budget_exceeded, check_on_budget
 from ..errors import FPGroupsError, NotProvenError, SolverError
 from ..presentation import Presentation, WordInput
 from ..proofs import conjugacy_proof
@@ -46,11 +47,14 @@ from .orderings import Ordering, as_ordering, encode, index_letter
 
 __all__ = ['knuth_bendix', 'RewritingSystem', 'ConfluenceCheck', 'RewritingSolver']
 
+#: The runner's reasons (:mod:`fpgroups._runner`) in this module's older vocabulary.
+_STOPPED_BY = {"time": "max_seconds", "predicate": "stop"}
+
 
 def knuth_bendix(P: Presentation, ordering: Any = None, *, max_rules: int | None = None,
                  max_seconds: float | None = 10.0, max_length: int | None = None,
                  stop: Callable[[KnuthBendix], bool] | None = None,
-                 progress: Any = None) -> "RewritingSystem":
+                 progress: Any = None, on_budget: str = "return") -> "RewritingSystem":
     """Knuth-Bendix completion of a group presentation.
 
     Parameters
@@ -71,16 +75,25 @@ def knuth_bendix(P: Presentation, ordering: Any = None, *, max_rules: int | None
     progress : bool or callable, optional
         Called with the runner about 5 times a second. By default a tqdm bar is shown
         on long runs when tqdm is installed and stderr is a terminal; False disables it.
+    on_budget : {'return', 'raise'}
+        What to do when ``max_seconds`` or ``max_rules`` stops the run: ``'return'``
+        (default) the unfinished system, ``'raise'`` a
+        :class:`~fpgroups.errors.BudgetExceededError` whose ``partial`` is that system.
 
     Returns
     -------
     RewritingSystem
         ``confluent`` is True only if completion finished; ``stopped_by`` says which bound
-        stopped an unfinished run.
+        stopped an unfinished run ('max_seconds', 'max_rules', 'stop', 'max_length').
 
-    Warnings
-    --------
-    Whether a finite confluent system exists is undecidable; keep a bound.
+    Raises
+    ------
+    BudgetExceededError
+        With ``on_budget='raise'``, when the time or rule budget ran out (not for ``stop``
+        or ``max_length``, which the caller asked for).
+
+    .. warning:: Whether a finite confluent system exists is undecidable, and completion
+       may run for ever: keep a bound.
 
     Examples
     --------
@@ -95,6 +108,7 @@ def knuth_bendix(P: Presentation, ordering: Any = None, *, max_rules: int | None
     if max_seconds is not None and (isinstance(max_seconds, bool) or
                                     not isinstance(max_seconds, (int, float))):
         raise FPGroupsError(f"max_seconds must be a number or None, got {max_seconds!r}")
+    check_on_budget(on_budget)
     kb = KnuthBendix(P, ordering, max_rules=max_rules, max_length=max_length)
     reporter = _progress_reporter(progress)
     try:
@@ -102,7 +116,14 @@ def knuth_bendix(P: Presentation, ordering: Any = None, *, max_rules: int | None
     finally:
         if reporter is not None and hasattr(reporter, "close"):
             reporter.close()
-    return RewritingSystem.from_runner(kb)
+    system = RewritingSystem.from_runner(kb)
+    if on_budget == "raise" and kb.stopped_by in ("time", "max_rules"):
+        budget = (f"max_seconds={max_seconds}" if kb.stopped_by == "time" else
+                  f"max_rules={max_rules}")
+        raise budget_exceeded(f"knuth_bendix ran out of its budget ({budget}) after "
+                              f"{len(kb.rules)} rules, {kb.elapsed:.3f} s; the partial "
+                              "system is the error's .partial", system, budget)
+    return system
 
 
 @dataclass(frozen=True)
@@ -143,7 +164,9 @@ class RewritingSystem:
     confluent : bool, optional
         As reported by completion; None (default) runs :meth:`check_confluence`.
     stopped_by : str, optional
-        Which bound stopped completion ('max_seconds', 'max_rules', ...), None if finished.
+        Which bound stopped completion, None if it finished confluent: 'max_seconds',
+        'max_rules', 'max_length', 'stop' (the caller's predicate), 'steps' (the runner's
+        vocabulary 'time' and 'predicate' reads 'max_seconds' and 'stop' here).
 
     A hand-made system's confluence is always re-checked (``confluent=True`` is a claim,
     not a proof), and its rules are *shown to hold in P* only when each rule
@@ -208,9 +231,16 @@ class RewritingSystem:
     def from_runner(cls, kb: KnuthBendix) -> "RewritingSystem":
         """The current system of a :class:`~fpgroups.rewriting.completion.KnuthBendix` runner."""
         self = object.__new__(cls)
-        self._init(kb.presentation, dict(kb.rules), kb.ordering, kb.stopped_by, kb.elapsed,
-                   {"critical_pairs": kb.n_pairs})
-        self._confluent = kb.confluent and kb.stopped_by is None
+        confluent = kb.confluent
+        if confluent:
+            stopped_by = None
+        elif kb.finished:   # nothing left to do, but equations were set aside
+            stopped_by = "max_length"
+        else:
+            stopped_by = _STOPPED_BY.get(kb.stopped_by, kb.stopped_by)
+        self._init(kb.presentation, dict(kb.rules), kb.ordering, stopped_by, kb.elapsed,
+                   {"critical_pairs": kb.n_pairs, "steps": kb.steps})
+        self._confluent = confluent
         self._rules_hold = True  # completion derives every rule from the relators
         return self
 
