@@ -368,7 +368,7 @@ class KnuthBendix(Runner):
             self._seq += 1
             heapq.heappush(self._heap, (len(u) + len(v), self._seq, u))
             # interreduce: remove rules containing u on the left, re-reduce right sides
-            self.steps += len(rules)
+            self.steps += 1 + (len(rules) >> 3)   # two scans in C: cheap per rule
             for lhs in [m for m in rules if u in m and m != u]:
                 stack.append([lhs, 0, rules[lhs], 0])
                 self._remove(lhs)

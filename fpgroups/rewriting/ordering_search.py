@@ -3,10 +3,12 @@
 Whether completion terminates depends on the ordering: Z x F2 completes with 14 rules
 under shortlex ``a A p P q Q`` and never under ``a p q A P Q``; the robots' presentation,
 the surface groups and BS(1,2) complete under wreath orderings and never under shortlex
-(DESIGN.md). :func:`search_orderings` runs many completions side by side, round-robin
-with doubling time slices (so a quick success is found quickly, whatever its place in the
-list), and keeps the first confluent system. With ``processes=2`` the candidates are
-split between two forked worker processes.
+(DESIGN.md). :func:`search_orderings` runs many completions side by side
+(:class:`OrderingRace`), round-robin with doubling slices of work (so a quick success is
+found quickly, whatever its place in the list), and keeps the first confluent system in a
+fixed priority, so the answer does not depend on the machine's speed or load. With
+``processes=2`` the candidates are split between two forked worker processes, and the
+winner is chosen by the same priority.
 
 Candidates, in order: shortlex ``a A b B ...``; the recursive (wreath) orderings with the
 generators in order and reversed; shortlex with the generators reversed; then the other
@@ -29,6 +31,7 @@ import time
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 
+from .._runner import OutOfBudget, Runner, budget_exceeded, check_on_budget
 from ..errors import FPGroupsError
 from ..presentation import Presentation
 from ..tietze.moves import add_generator
@@ -38,7 +41,8 @@ from .system import RewritingSystem
 
 __all__ = ["search_orderings", "search_jobs", "search_with_new_generator", "interleave",
            "new_generator_jobs", "new_generator_presentations",
-           "candidate_orderings", "OrderingSearch", "Attempt"]
+           "candidate_orderings", "OrderingSearch", "OrderingRace", "Attempt",
+           "STEPS_PER_SECOND"]
 
 
 @dataclass(frozen=True)
@@ -123,8 +127,16 @@ def candidate_orderings(P: Presentation) -> Iterator[Ordering]:
 
 def search_orderings(P: Presentation, budget: float = 2.0, *, processes: int = 1,
                      max_rules: int = 4000, quantum: float = 0.0005,
-                     orderings: list[Ordering] | None = None) -> OrderingSearch:
+                     orderings: list[Ordering] | None = None,
+                     on_budget: str = "return") -> OrderingSearch:
     """Run Knuth-Bendix under many orderings at once; keep the first confluent system.
+
+    The completions share the budget round-robin in slices of *work*, not of seconds
+    (see :class:`OrderingRace`), and the winner is the first confluent one in a fixed
+    priority (earliest round, then earliest candidate): the same presentation gives the
+    same ordering and rules on every run and every machine, with ``processes=1`` or more,
+    as long as the budget suffices (a budget too small can only turn the answer into
+    "nothing found").
 
     Parameters
     ----------
@@ -137,20 +149,40 @@ def search_orderings(P: Presentation, budget: float = 2.0, *, processes: int = 1
     max_rules : int
         A completion that grows past this many rules is dropped.
     quantum : float
-        First time slice per ordering (seconds); slices double every round, and each
+        First slice per ordering, in seconds of work at a nominal rate of
+        :data:`STEPS_PER_SECOND` Knuth-Bendix steps; slices double every round, and each
         round admits more candidates.
     orderings : list of Ordering, optional
         Try these instead of :func:`candidate_orderings`.
+    on_budget : {'return', 'raise'}
+        When no confluent system is found within ``budget`` (or every candidate was
+        dropped at ``max_rules``): ``'return'`` (default) the unsuccessful result,
+        ``'raise'`` a :class:`~fpgroups.errors.BudgetExceededError` whose ``partial`` is it.
 
     Returns
     -------
     OrderingSearch
+
+    Raises
+    ------
+    BudgetExceededError
+        With ``on_budget='raise'``, when nothing was found within the budget.
+
+    .. warning:: Whether any ordering gives a finite confluent system is undecidable, and
+       there are infinitely many orderings: the search is always bounded by ``budget``.
     """
     if not isinstance(P, Presentation):
         raise FPGroupsError(f"search_orderings needs a Presentation, got {type(P).__name__}")
+    check_on_budget(on_budget)
     cands = iter(orderings) if orderings is not None else candidate_orderings(P)
-    return search_jobs(((P, o) for o in cands), budget, processes=processes,
-                       max_rules=max_rules, quantum=quantum, presentation=P)
+    found = search_jobs(((P, o) for o in cands), budget, processes=processes,
+                        max_rules=max_rules, quantum=quantum, presentation=P)
+    if on_budget == "raise" and not found.confluent:
+        raise budget_exceeded(f"search_orderings found no confluent system within its "
+                              f"budget (budget={budget} s, max_rules={max_rules}) after "
+                              f"{len(found.attempts)} orderings; the attempts are the "
+                              "error's .partial", found, f"budget={budget}")
+    return found
 
 
 def search_jobs(jobs: Iterable[tuple[Presentation, Ordering]], budget: float = 2.0, *,
@@ -176,7 +208,9 @@ def search_jobs(jobs: Iterable[tuple[Presentation, Ordering]], budget: float = 2
     if processes > 1 and hasattr(os, "fork"):
         found, attempts = _parallel(jobs, budget, processes, max_rules, quantum)
     else:
-        found, attempts = _round_robin(jobs, budget, max_rules, quantum)
+        race = OrderingRace(jobs, max_rules=max_rules, quantum=quantum)
+        race.run(max_seconds=budget)
+        found, attempts = race.system(), race.attempts()
     seconds = time.perf_counter() - start
     if found is None:
         return OrderingSearch(presentation, None, None, seconds, tuple(attempts))
@@ -201,44 +235,144 @@ def interleave(*iterables: Iterable) -> Iterator:
                 its.remove(it)
 
 
-def _round_robin(jobs, budget, max_rules, quantum, worker=0, workers=1):
-    """The scheduler: round r runs 2 + 2r candidates for ``quantum * 2^r`` seconds each."""
-    deadline = time.perf_counter() + budget
-    jobs = itertools.islice(jobs, worker, None, workers)
-    active: list[KnuthBendix] = []
-    attempts: dict[int, list] = {}
-    exhausted = False
-    slice_ = quantum
-    rnd = 0
-    while time.perf_counter() < deadline:
-        want = 2 + 2 * rnd
-        while not exhausted and len(active) < want:
-            job = next(jobs, None)
+#: The nominal speed (Knuth-Bendix steps per second) that turns ``quantum`` into a slice
+#: of work; measured 0.4 to 1.2 million on the catalogue (2025 laptop core). Only the
+#: schedule depends on it, never the validity of an answer.
+STEPS_PER_SECOND = 500_000
+
+
+class OrderingRace(Runner):
+    """Knuth-Bendix completions under many orderings, side by side (a :class:`~fpgroups._runner.Runner`).
+
+    Round ``r`` admits candidates until ``2 + 2r`` are active (in the order of ``jobs``),
+    then runs each active completion for a slice of ``quantum * STEPS_PER_SECOND * 2^r``
+    steps (:class:`~fpgroups.rewriting.completion.KnuthBendix` steps: work, not seconds).
+    A completion that exceeds ``max_rules`` (or finishes without confluence) is dropped;
+    the first that finishes confluent wins. Because slices are measured in work, the
+    schedule, and so the winner, is the same on every run and every machine; a race cut
+    into several runs (by time or steps) resumes the completion whose slice was cut and
+    ends with the same winner as one run.
+
+    Parameters
+    ----------
+    jobs : iterable of (Presentation, Ordering)
+        The candidates, in priority order (consumed lazily).
+    max_rules : int
+    quantum : float
+        First slice, in seconds at the nominal rate :data:`STEPS_PER_SECOND`.
+    worker, workers : int
+        Take only the jobs ``worker, worker + workers, ...`` (the share of one process in
+        a parallel search); job indices stay those of the whole list.
+
+    Attributes
+    ----------
+    winner : KnuthBendix or None
+    winner_index : int or None
+        Index of the winning job in ``jobs``.
+    round : int
+        The current round.
+
+    Notes
+    -----
+    ``steps`` counts the steps of all completions; ``stopped_by`` is ``'finished'`` (a
+    winner, or no candidate left), ``'time'``, ``'steps'`` or ``'predicate'``.
+
+    .. warning:: There are infinitely many orderings and none may give a finite
+       confluent system (undecidable): run with ``max_seconds`` or ``max_steps``.
+
+    Examples
+    --------
+    >>> import fpgroups as fg
+    >>> P = fg.examples.get("BS12").presentation
+    >>> race = OrderingRace((P, o) for o in candidate_orderings(P))
+    >>> race.run_for(2.0)
+    >>> race.stopped_by, race.winner_index, len(race.system())
+    ('finished', 1, 8)
+    """
+
+    def __init__(self, jobs: Iterable[tuple[Presentation, Ordering]], *,
+                 max_rules: int = 4000, quantum: float = 0.0005, worker: int = 0,
+                 workers: int = 1):
+        super().__init__()
+        if isinstance(quantum, bool) or not isinstance(quantum, (int, float)) or quantum <= 0:
+            raise FPGroupsError(f"quantum must be a positive number, got {quantum!r}")
+        self._jobs = itertools.islice(iter(jobs), worker, None, workers)
+        self._next_index = worker
+        self._stride = workers
+        self.max_rules = max_rules
+        self._quantum_steps = max(1, round(quantum * STEPS_PER_SECOND))
+        self.active: list[tuple[int, KnuthBendix]] = []
+        self._records: dict[int, list] = {}
+        self._exhausted = False
+        self.round = 0
+        self._admitted = False     # candidates admitted for this round
+        self._pos = 0              # next active completion to run in this round
+        self._slice_end: int | None = None   # kb.steps at which the current slice ends
+        self.winner: KnuthBendix | None = None
+        self.winner_index: int | None = None
+        self.winner_round: int | None = None
+
+    @property
+    def finished(self) -> bool:
+        """True when a completion won or no candidate is left."""
+        return self.winner is not None or (self._exhausted and not self.active)
+
+    def _admit(self) -> None:
+        want = 2 + 2 * self.round
+        while not self._exhausted and len(self.active) < want:
+            job = next(self._jobs, None)
             if job is None:
-                exhausted = True
+                self._exhausted = True
                 break
             P, o = job
-            kb = KnuthBendix(P, o, max_rules=max_rules)
-            attempts[id(kb)] = [_label(P, o), 0, 0.0, "running"]
-            active.append(kb)
-        if not active:
-            break
-        for kb in list(active):
-            left = deadline - time.perf_counter()
-            if left <= 0:
-                break
-            kb.run_for(min(slice_, left))
-            rec = attempts[id(kb)]
-            rec[1], rec[2] = len(kb.rules), kb.elapsed
-            if kb.finished and kb.confluent:
-                rec[3] = "confluent"
-                return RewritingSystem.from_runner(kb), _attempts(attempts)
-            if kb.stopped_by in ("max_rules", "max_length") or kb.finished:
-                rec[3] = "dropped"
-                active.remove(kb)
-        slice_ *= 2
-        rnd += 1
-    return None, _attempts(attempts)
+            index = self._next_index
+            self._next_index += self._stride
+            self.active.append((index, KnuthBendix(P, o, max_rules=self.max_rules)))
+            self._records[index] = [_label(P, o), 0, 0.0, "running"]
+        self._admitted = True
+
+    def _step(self) -> None:
+        if not self._admitted:
+            self._admit()
+            return
+        if self._pos >= len(self.active):
+            self.round += 1
+            self._pos = 0
+            self._admitted = False
+            return
+        index, kb = self.active[self._pos]
+        if self._slice_end is None:
+            self._slice_end = kb.steps + (self._quantum_steps << self.round)
+        allowed = self._slice_end - kb.steps
+        left = self._steps_left()
+        if left is not None:
+            allowed = min(allowed, left)
+        before = kb.steps
+        kb.run(max_seconds=self._seconds_left(), max_steps=allowed)
+        self.steps += kb.steps - before
+        rec = self._records[index]
+        rec[1], rec[2] = len(kb.rules), kb.elapsed
+        if kb.stopped_by == "time" or (kb.stopped_by == "steps" and
+                                       kb.steps < self._slice_end):
+            raise OutOfBudget(kb.stopped_by)   # the race's budget: resume this slice later
+        self._slice_end = None
+        if kb.finished and kb.confluent:
+            rec[3] = "confluent"
+            self.winner, self.winner_index, self.winner_round = kb, index, self.round
+            return
+        if kb.stopped_by == "max_rules" or kb.finished:
+            rec[3] = "dropped"
+            del self.active[self._pos]
+            return
+        self._pos += 1
+
+    def system(self) -> RewritingSystem | None:
+        """The winner's confluent system (None while there is no winner)."""
+        return None if self.winner is None else RewritingSystem.from_runner(self.winner)
+
+    def attempts(self) -> list[Attempt]:
+        """Every candidate admitted so far, in job order."""
+        return [Attempt(*self._records[i]) for i in sorted(self._records)]
 
 
 def _label(P: Presentation, o: Ordering) -> str:
@@ -246,61 +380,70 @@ def _label(P: Presentation, o: Ordering) -> str:
         f"{o.describe(P.generators)} on {P.n_generators} generators"
 
 
-def _attempts(records: dict) -> list[Attempt]:
-    return [Attempt(*rec) for rec in records.values()]
-
-
 def _parallel(jobs, budget, processes, max_rules, quantum):
-    """Fork workers over disjoint slices of the candidates; the first success wins."""
+    """Fork workers over disjoint shares of the candidates; the winner is the success
+    with the least (round, job index), accepted once every other worker has finished that
+    round (or stopped): the same winner on every run, whichever worker is faster."""
     import pickle
     import select
     jobs = list(itertools.islice(jobs, 5000))
+    deadline = time.perf_counter() + budget
     pipes, pids = [], []
     for w in range(processes):
         r, wfd = os.pipe()
         pid = os.fork()
-        if pid == 0:  # worker: search its share, send the result, exit without cleanup
+        if pid == 0:  # worker: report every round, then the win or the end; exit at once
             os.close(r)
             code = 0
             try:
-                found, attempts = _round_robin(iter(jobs), budget, max_rules, quantum,
-                                               w, processes)
-                if found is None:
-                    data = pickle.dumps((None, None, None, 0.0, attempts))
-                else:
-                    which = next(i for i, (Q, _) in enumerate(jobs)
-                                 if Q is found.presentation)
-                    data = pickle.dumps((dict(found._table), which, found.ordering,
-                                         found.elapsed, attempts))
-                with os.fdopen(wfd, "wb") as f:
-                    f.write(data)
+                _worker(jobs, w, processes, max_rules, quantum, deadline, wfd)
             except BaseException:
                 code = 1
             os._exit(code)
         os.close(wfd)
         pipes.append(r)
         pids.append(pid)
-    result, attempts = None, []
+    done_round = {r: -1 for r in pipes}    # the last round each worker finished
+    ended: set[int] = set()
+    wins: dict[int, tuple] = {}           # pipe -> (round, index, rules, ordering, elapsed)
+    attempts: dict[int, list] = {}        # pipe -> its attempts (the latest report)
     buffers = {r: b"" for r in pipes}
-    open_pipes = list(pipes)
+    best = None
     try:
-        while open_pipes and result is None:
-            ready, _, _ = select.select(open_pipes, [], [], budget + 1.0)
+        while True:
+            if wins:
+                best = min(wins.values(), key=lambda win: win[:2])
+                if all(r in ended or r in wins or done_round[r] >= best[0] for r in pipes):
+                    break
+            if len(ended) == len(pipes):
+                break
+            left = deadline - time.perf_counter()
+            ready, _, _ = select.select([r for r in pipes if r not in ended], [], [],
+                                        max(0.0, left) + 1.0)
             if not ready:
                 break
             for r in ready:
                 chunk = os.read(r, 1 << 20)
-                if chunk:
-                    buffers[r] += chunk
+                if not chunk:
+                    ended.add(r)
                     continue
-                open_pipes.remove(r)
-                try:
-                    rules, which, ordering, elapsed, att = pickle.loads(buffers[r])
-                except Exception:
-                    continue
-                attempts += att
-                if rules is not None and result is None:
-                    result = _system_from_table(jobs[which][0], rules, ordering, elapsed)
+                buffers[r] += chunk
+                while len(buffers[r]) >= 8:
+                    size = int.from_bytes(buffers[r][:8], "big")
+                    if len(buffers[r]) < 8 + size:
+                        break
+                    message = pickle.loads(buffers[r][8:8 + size])
+                    buffers[r] = buffers[r][8 + size:]
+                    kind = message[0]
+                    if kind == "round":
+                        done_round[r] = message[1]
+                    else:
+                        attempts[r] = message[-1]
+                        ended.add(r)
+                        if kind == "won":
+                            wins[r] = message[1:6]
+        if wins:
+            best = min(wins.values(), key=lambda win: win[:2])
     finally:
         for pid in pids:
             try:
@@ -313,7 +456,41 @@ def _parallel(jobs, budget, processes, max_rules, quantum):
                 pass
         for r in pipes:
             os.close(r)
-    return result, attempts
+    merged = sorted((rec for records in attempts.values() for rec in records),
+                    key=lambda rec: rec[0])
+    result = None
+    if best is not None:
+        _, index, rules, ordering, elapsed = best
+        result = _system_from_table(jobs[index][0], rules, ordering, elapsed)
+    return result, [Attempt(*rec[1:]) for rec in merged]
+
+
+def _worker(jobs, worker, workers, max_rules, quantum, deadline, fd):
+    """One worker of :func:`_parallel`: a race over its share, reporting each round."""
+    import pickle
+
+    def send(message):
+        data = pickle.dumps(message)
+        data = len(data).to_bytes(8, "big") + data
+        while data:
+            data = data[os.write(fd, data):]
+
+    race = OrderingRace(iter(jobs), max_rules=max_rules, quantum=quantum, worker=worker,
+                        workers=workers)
+    while True:
+        current = race.round
+        race.run_until(lambda race: race.round != current,
+                       max(0.0, deadline - time.perf_counter()))
+        records = [[i, *race._records[i]] for i in sorted(race._records)]
+        if race.winner is not None:
+            kb = race.winner
+            send(("won", race.winner_round, race.winner_index, dict(kb.rules), kb.ordering,
+                  kb.elapsed, records))
+            return
+        if race.stopped_by != "predicate":   # finished without a winner, or out of time
+            send(("end", records))
+            return
+        send(("round", current))
 
 
 def _system_from_table(P, table, ordering, elapsed):
