@@ -208,12 +208,12 @@ DINF_Z = "<a, b, c | a^2, b^2, a c a c^-1, b c b c^-1>"   # D_inf x Z, not hyper
 
 def test_enumeration_finds_a_counterexample_the_diagram_search_misses():
     import numpy as np
-    from fpgroups.dehn._diagram_search import _Search
+    from fpgroups.dehn._diagram_search import DehnSearch
     P = fg.Presentation.parse(DINF_Z)
     for rel in P.relators:                                      # the check is a homomorphism
         assert (_affine(P, rel) == np.eye(3)).all()
-    diagrams = _Search(P, 12, time.monotonic() + 5, 200)        # strategies 1-2 alone
-    diagrams.run()
+    diagrams = DehnSearch(P, 12, 200, first_phase_candidates=200)   # strategies 1-2 alone
+    diagrams.run_until(lambda s: s.phase != "diagrams", 5)
     assert diagrams.best() is None and diagrams.stopped == "candidate cap 200"
     r = check_dehn(P, max_candidates=200)                      # same cap, all strategies
     assert r.complete is False and r.proof_kind == "rewriting" and r.cyclic
@@ -233,10 +233,11 @@ def test_enumeration_is_shortest_first():
     # the Heisenberg group: the diagram search's counterexample has length 8; enumeration
     # finds [x^-1, y^-1] z^-1 of length 5 (z is central), trivial by unipotent matrices
     import numpy as np
-    from fpgroups.dehn._diagram_search import _Search
+    from fpgroups.dehn._diagram_search import DehnSearch
     P = fg.examples.get("heisenberg").presentation
-    s = _Search(P, 12, time.monotonic() + 5, 10_000)
-    s.enumerate_trivial()
+    s = DehnSearch(P, 12, 10_000)
+    s.next_phase()                                              # strategy 3 alone
+    s.run_until(lambda s: s.phase != "enumeration", 5)
     word = s.best()[0]
     assert len(word) == 5 and s.best()[4] == "rewriting"
     x = np.array([[1, 1, 0], [0, 1, 0], [0, 0, 1]])

@@ -4,8 +4,6 @@
 
 from __future__ import annotations
 
-import time
-
 from ..presentation import Presentation
 from ..words import Word
 
@@ -27,47 +25,67 @@ class _TrivialWords:
         self.leaves = 0
         self.abelian_zero = 0
 
-    def of_length(self, length: int, search):
+    def of_length(self, length: int):
+        """The words of one length: yields None every 1024 nodes of the enumeration tree
+        (so the caller can check its budget and resume later), then the words found.
+
+        The tree is walked depth first with an explicit stack, so the walk is a plain
+        generator that a budget can suspend and the next run resume; lengths are short
+        (<= max_length), so one pass is collected, then yielded (the caller stops after
+        the first counterexample).
+        """
         rank = _rank
         letters = self.letters
+        n_letters = len(letters)
         sums = [0] * self.n
         free = self.free_columns
         word: list[int] = []
         out: list[Word] = []
-        nodes = 0
-
-        def grow():
-            nonlocal nodes
-            nodes += 1
-            if not nodes & 1023 and time.monotonic() > search.deadline:
-                raise _Stop
+        nodes = 1                      # the root (the empty word) is visited
+        if length < 1:
+            return
+        next_letter = [0]              # per depth: the next letter to try
+        while next_letter:
             k = len(word)
-            left = length - k
-            if free and sum(abs(sums[j]) for j in free) > left:
-                return
-            if not left:
-                if word[-1] == -word[0] or not self._canonical(word):
-                    return
-                self.leaves += 1
-                if self._in_lattice(sums):
-                    self.abelian_zero += 1
-                    w = Word._from_reduced(tuple(word))
-                    if not self.system.normal_form(w):
-                        out.append(w)
-                return
-            low = rank(word[0]) if word else -1
-            for x in letters:
+            i = next_letter[-1]
+            low = rank(word[0]) if k else -1
+            while i < n_letters:
+                x = letters[i]
+                i += 1
                 if k and (x == -word[-1] or rank(x) < low or rank(-x) < low):
                     continue
-                word.append(x)
-                sums[abs(x) - 1] += 1 if x > 0 else -1
-                grow()
-                sums[abs(x) - 1] -= 1 if x > 0 else -1
+                break
+            else:                      # every letter tried at this depth: back up
+                next_letter.pop()
+                if word:
+                    x = word.pop()
+                    sums[abs(x) - 1] -= 1 if x > 0 else -1
+                continue
+            next_letter[-1] = i
+            word.append(x)
+            sums[abs(x) - 1] += 1 if x > 0 else -1
+            nodes += 1
+            if not nodes & 1023:
+                yield None
+            left = length - k - 1
+            descend = False
+            if free and sum(abs(sums[j]) for j in free) > left:
+                pass
+            elif not left:
+                if word[-1] != -word[0] and self._canonical(word):
+                    self.leaves += 1
+                    if self._in_lattice(sums):
+                        self.abelian_zero += 1
+                        w = Word._from_reduced(tuple(word))
+                        if not self.system.normal_form(w):
+                            out.append(w)
+            else:
+                descend = True
+            if descend:
+                next_letter.append(0)
+            else:
                 word.pop()
-
-        # lengths are short (<= max_length), so one pass per length is collected, then
-        # yielded: the caller stops after the first counterexample
-        grow()
+                sums[abs(x) - 1] -= 1 if x > 0 else -1
         yield from out
 
     @staticmethod
@@ -120,7 +138,3 @@ def _echelon(rows: list[list[int]]) -> list[list[int]]:
             pivot = with_j[0]
             basis.append(pivot if pivot[j] > 0 else [-a for a in pivot])
     return basis
-
-
-class _Stop(Exception):
-    """Raised inside the searches when the deadline has passed."""

@@ -38,7 +38,6 @@ True
 
 from __future__ import annotations
 
-import time
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -46,7 +45,8 @@ from ..errors import SolverError
 from ..presentation import Presentation
 from ..proofs import Consequence
 from ..words import Word
-from ._diagram_search import _describe_system, _Search
+from .._runner import budget_exceeded, check_on_budget
+from ._diagram_search import DehnSearch, _describe_system
 from .cancellation import small_cancellation
 
 __all__ = ['check_dehn', 'DehnCheck']
@@ -139,7 +139,8 @@ class DehnCheck:
 
 
 def check_dehn(P: Presentation, max_length: int = 12, max_seconds: float = 5.0,
-               hypothesis: str | None = None, max_candidates: int = 100_000) -> DehnCheck:
+               hypothesis: str | None = None, max_candidates: int = 100_000, *,
+               on_budget: str = "return") -> DehnCheck:
     """Prove Dehn's algorithm complete for ``P``, or find a proven counterexample.
 
     Parameters
@@ -159,6 +160,11 @@ def check_dehn(P: Presentation, max_length: int = 12, max_seconds: float = 5.0,
     max_candidates : int
         Cap on the number of trivial words tried (the diagram search's first phase gets
         half of it).
+    on_budget : {'return', 'raise'}
+        When the search proves nothing and stopped because ``max_seconds`` or
+        ``max_candidates`` ran out (not because it was exhausted): ``'return'`` (default)
+        the ``complete=None`` verdict, ``'raise'`` a
+        :class:`~fpgroups.errors.BudgetExceededError` whose ``partial`` is that verdict.
 
     Returns
     -------
@@ -168,6 +174,13 @@ def check_dehn(P: Presentation, max_length: int = 12, max_seconds: float = 5.0,
     ------
     SolverError
         If ``P`` is not a Presentation or a bound is not positive.
+    BudgetExceededError
+        With ``on_budget='raise'``, as above (a ``hypothesis`` is then not reported as the
+        certificate either: the search did not finish).
+
+    .. warning:: Whether Dehn's algorithm is complete is undecidable in general: the
+       search is bounded by ``max_seconds`` and ``max_candidates`` and may end with
+       "unknown". The search itself is :class:`~fpgroups.dehn._diagram_search.DehnSearch`.
 
     Examples
     --------
@@ -182,6 +195,7 @@ def check_dehn(P: Presentation, max_length: int = 12, max_seconds: float = 5.0,
                         ("max_candidates", max_candidates)):
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise SolverError(f"check_dehn bound {name} must be a number, got {value!r}")
+    check_on_budget(on_budget)
     if max_length < 1 or max_seconds <= 0 or max_candidates < 1:
         raise SolverError(f"check_dehn bounds must be positive (max_length={max_length}, "
                           f"max_seconds={max_seconds}, max_candidates={max_candidates})")
@@ -195,16 +209,11 @@ def check_dehn(P: Presentation, max_length: int = 12, max_seconds: float = 5.0,
     # strategies 1-2 (diagrams, commutators) get half of the time and of the candidates;
     # then strategy 3 (enumeration with a rewriting system as the triviality oracle) until
     # the budget ends or every length is done; then the diagram search resumes
-    start = time.monotonic()
-    search = _Search(P, max_length, start + max_seconds / 2, max(1, max_candidates // 2))
-    search.run()
-    search.deadline, search.cap = start + max_seconds, max_candidates
-    if search.strong is None and not search._out_of_budget():
-        search.stopped = ""
-        search.enumerate_trivial()
-        if search.strong is None and not search.exhausted and not search._out_of_budget():
-            search.stopped = ""
-            search.run()
+    search = DehnSearch(P, max_length, max_candidates)
+    search.run_until(lambda s: s.phase != "diagrams", max_seconds / 2)
+    if search.phase == "diagrams" and search.stopped_by == "time":
+        search.next_phase()
+    search.run(max_seconds=max(0.0, max_seconds - search.elapsed))
     stats = search.stats()
     found = search.best()
     if found is not None:
@@ -227,10 +236,22 @@ def check_dehn(P: Presentation, max_length: int = 12, max_seconds: float = 5.0,
             reason += f"; this refutes the supplied hypothesis {hypothesis!r}"
         return DehnCheck(P, False, reason, counterexample=word, proof=proof, dehn_output=out,
                          cyclic=cyclic, searched=stats, proof_kind=kind, system=system)
+    ran_out = search.stopped_by in ("time", "max_candidates")
+    if on_budget == "raise" and ran_out:
+        budget = (f"max_seconds={max_seconds}" if search.stopped_by == "time" else
+                  f"max_candidates={max_candidates}")
+        partial = _unknown(P, search, stats, max_length)
+        raise budget_exceeded(f"check_dehn proved nothing within its budget ({budget}): "
+                              f"{partial.reason}", partial, budget)
     if hypothesis:
         return DehnCheck(P, True, f"by the caller's hypothesis {hypothesis!r} (not proven "
                          f"here; no counterexample among {stats['candidates']} trivial words)",
                          certificate=hypothesis, searched=stats)
+    return _unknown(P, search, stats, max_length)
+
+
+def _unknown(P: Presentation, search: DehnSearch, stats: dict, max_length: int) -> DehnCheck:
+    """The verdict "nothing proven", saying how far the search went."""
     how = ("the diagram search was exhausted" if stats["exhausted"] else
            f"the search stopped ({stats['stopped']})")
     return DehnCheck(P, None,
