@@ -28,6 +28,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from math import gcd
 
+from ._runner import Runner
 from .errors import InvalidPresentationError
 from .examples import free_abelian_group, surface_group, torus_knot_group
 from .homomorphism import Isomorphism
@@ -37,7 +38,7 @@ from .tietze.moves import add_generator, eliminate_generator, relabel, replace_r
 from .tietze.simplification import simplify
 from .words import Word
 
-__all__ = ["recognize", "Recognition"]
+__all__ = ["recognize", "Recognition", "RecognitionSearch"]
 
 
 @dataclass(frozen=True)
@@ -99,42 +100,142 @@ def recognize(P: Presentation, depth: int = 3, beam: int = 12, max_nodes: int = 
     >>> fg.recognize(fg.Presentation.parse("<a, b | a^2, b^3>")).name
     'Z/2 * Z/3'
     """
-    if not isinstance(P, Presentation):
-        raise InvalidPresentationError(f"recognize needs an fpgroups.Presentation, "
-                                       f"got {type(P).__name__}")
-    ab = abelian_invariants(P)
-    Q, iso = simplify(P)
-    frontier = [(Q, iso)]
-    seen = {_key(Q)}
-    budget = max_nodes
-    for level in range(depth + 1):
-        for Q, iso in frontier:
+    search = RecognitionSearch(P, depth, beam, max_nodes)
+    search.run()
+    return search.result
+
+
+class RecognitionSearch(Runner):
+    """The beam search behind :func:`recognize`, as a :class:`~fpgroups._runner.Runner`.
+
+    The first step simplifies ``P``; then, level by level, every presentation of the
+    frontier is matched against the standard forms (one step each), and if none matches,
+    the frontier's Nielsen children are generated (one step each, at most ``max_nodes``
+    over the whole search), and the ``beam`` shortest new ones form the next frontier.
+    The search is deterministic, so a run cut into slices ends with the same
+    :attr:`result` as one run.
+
+    Parameters
+    ----------
+    P : Presentation
+    depth, beam, max_nodes : int
+        As in :func:`recognize`.
+
+    Attributes
+    ----------
+    result : Recognition or None
+        The answer, once ``finished``.
+    level : int
+        The current depth (number of Nielsen moves).
+    nodes : int
+        Nielsen children generated so far.
+
+    Notes
+    -----
+    A step is a simplification, a match of one presentation, or one Nielsen child (a
+    change of generators followed by simplification). Unlike completion, the search
+    always ends (after at most ``depth`` levels and ``max_nodes`` children); its budget
+    is those bounds, and ``run_for`` only spreads the work.
+
+    Examples
+    --------
+    >>> import fpgroups as fg
+    >>> search = RecognitionSearch(fg.examples.get("robots3").presentation)
+    >>> search.run(max_steps=1)
+    >>> search.stopped_by, search.finished
+    ('steps', False)
+    >>> search.run_for(30.0)
+    >>> search.stopped_by, search.result.name
+    ('finished', 'Z x F2')
+    """
+
+    def __init__(self, P: Presentation, depth: int = 3, beam: int = 12, max_nodes: int = 600):
+        super().__init__()
+        if not isinstance(P, Presentation):
+            raise InvalidPresentationError(f"recognize needs an fpgroups.Presentation, "
+                                           f"got {type(P).__name__}")
+        self.P = P
+        self.depth = depth
+        self.beam = beam
+        self.max_nodes = max_nodes
+        self.result: Recognition | None = None
+        self.level = 0
+        self.nodes = 0
+        self._ab: tuple | None = None
+        self._frontier: list = []
+        self._seen: set = set()
+        self._stage = "start"       # 'start', then 'match' and 'expand' at each level
+        self._pos = 0               # position in the frontier
+        self._children: list = []
+        self._expanding = None      # the Nielsen children of frontier[_pos] being made
+
+    @property
+    def finished(self) -> bool:
+        """True once the search has an answer (recognized or not)."""
+        return self.result is not None
+
+    def _step(self) -> None:
+        self.steps += 1
+        if self._stage == "start":
+            self._ab = abelian_invariants(self.P)
+            Q, iso = simplify(self.P)
+            self._frontier = [(Q, iso)]
+            self._seen = {_key(Q)}
+            self._stage = "match"
+        elif self._stage == "match":
+            self._match_step()
+        else:
+            self._expand_step()
+
+    def _match_step(self) -> None:
+        if self._pos < len(self._frontier):
+            Q, iso = self._frontier[self._pos]
+            self._pos += 1
             found = _match(Q)
             if found is not None:
                 name, standard, order, signs = found
                 final = _conform(Q, iso, order, signs, standard)
                 record = final.verify()
-                how = "simplification" if level == 0 else f"{level} Nielsen move(s)"
-                return Recognition(name, standard, final, ab,
-                                   f"recognized after {how}; isomorphism verified: {record}",
-                                   record)
-        if level == depth:
-            break
-        children = []
-        for Q, iso in frontier:
-            for child in _nielsen_children(Q, iso):
-                budget -= 1
-                if budget < 0:
-                    break
-                k = _key(child[0])
-                if k not in seen:
-                    seen.add(k)
-                    children.append(child)
-        children.sort(key=lambda c: (c[0].n_generators, c[0].total_length()))
-        frontier = children[:beam]
-        if not frontier:
-            break
-    return Recognition(None, None, None, ab, _why_not(ab, P))
+                how = "simplification" if self.level == 0 else \
+                    f"{self.level} Nielsen move(s)"
+                self.result = Recognition(name, standard, final, self._ab,
+                                          f"recognized after {how}; isomorphism "
+                                          f"verified: {record}", record)
+            return
+        if self.level == self.depth:
+            self._not_recognized()
+            return
+        self._stage, self._pos, self._children = "expand", 0, []
+
+    def _expand_step(self) -> None:
+        if self._expanding is None:
+            if self._pos >= len(self._frontier) or self.nodes >= self.max_nodes:
+                children = self._children
+                children.sort(key=lambda c: (c[0].n_generators, c[0].total_length()))
+                self._frontier = children[:self.beam]
+                self._children = []
+                self.level += 1
+                self._stage, self._pos = "match", 0
+                if not self._frontier:
+                    self._not_recognized()
+                return
+            self._expanding = _nielsen_children(*self._frontier[self._pos])
+        child = next(self._expanding, None)
+        if child is None:
+            self._expanding = None
+            self._pos += 1
+            return
+        self.nodes += 1
+        k = _key(child[0])
+        if k not in self._seen:
+            self._seen.add(k)
+            self._children.append(child)
+        if self.nodes >= self.max_nodes:   # the node budget is spent: end this level
+            self._expanding = None
+            self._pos = len(self._frontier)
+
+    def _not_recognized(self) -> None:
+        self.result = Recognition(None, None, None, self._ab, _why_not(self._ab, self.P))
 
 
 # -- standard forms -------------------------------------------------------------------------
