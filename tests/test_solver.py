@@ -163,11 +163,10 @@ def test_without_simplification():
     P = examples.get("robots3").presentation
     s = word_problem(P, simplify=False, cache=False)
     assert s.complete is True
-    if isinstance(s, IsomorphicSolver):
-        # no simplification: the only isomorphism allowed is P with one generator added
-        # (the ordering search runs both streams side by side; timing decides the winner)
-        assert s.isomorphism.source == P
-        assert s.isomorphism.target.n_generators == P.n_generators + 1
+    # no simplification: the ordering search runs P and P with a generator added side by
+    # side, and its schedule is measured in work, so the winner is always P itself
+    assert not isinstance(s, IsomorphicSolver)
+    assert s.certificate["ordering"] == "wreath a A << b B << c C << d D"
     assert s.equal("d a c d^-1", "a c")
 
 

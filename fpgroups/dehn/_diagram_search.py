@@ -223,15 +223,14 @@ class DehnSearch(Runner):
 
     # -- strategies 1-2: diagrams and commutators -----------------------------------------
     def _diagrams(self) -> None:
-        """The diagram search, resumable: returns when done, out of budget or exhausted."""
+        """One candidate of the diagram search (none when done or out of budget)."""
         if self._candidates is None:
             self._candidates = self._diagram_candidates()
         if self._done():
             return
-        for word, proof_of in self._candidates:
-            self.test(word, proof_of)
-            if self._done():
-                return
+        item = next(self._candidates, None)   # None: exhausted (the generator says so)
+        if item is not None:
+            self.test(*item)
 
     def _diagram_candidates(self):
         """Every candidate of strategies 1-2 in order, as ``(word, proof_of)``: one
