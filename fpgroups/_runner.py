@@ -120,7 +120,7 @@ class Runner(ABC):
         """The name of the runner's own bound when it is reached, else None."""
         return None
 
-    def _after_run(self) -> None:
+    def _after_run(self) -> None:  # noqa: B027 (an optional hook, empty by default)
         """Called at the end of every run (bookkeeping)."""
 
     # -- the contract ----------------------------------------------------------------------

@@ -46,7 +46,7 @@ __all__ = ["DehnSearch"]
 
 
 class DehnSearch(Runner):
-    """The counterexample search of :func:`~fpgroups.dehn.check_dehn`, as a :class:`~fpgroups._runner.Runner`.
+    """The counterexample search of :func:`~fpgroups.dehn.check_dehn` (a Runner).
 
     Three strategies in three phases (``phase``): ``'diagrams'`` glues relators to build
     trivial words as van Kampen diagram boundaries, shortest first, and tries

@@ -147,7 +147,7 @@ def _rewrite(root: dict, s: str, irreducible: int, deadline: float | None,
 
 
 class KnuthBendix(Runner):
-    """Resumable Knuth-Bendix completion for a group presentation (a :class:`~fpgroups._runner.Runner`).
+    """Resumable Knuth-Bendix completion for a group presentation (a Runner).
 
     Parameters
     ----------

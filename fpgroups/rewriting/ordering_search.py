@@ -242,7 +242,7 @@ STEPS_PER_SECOND = 500_000
 
 
 class OrderingRace(Runner):
-    """Knuth-Bendix completions under many orderings, side by side (a :class:`~fpgroups._runner.Runner`).
+    """Knuth-Bendix completions under many orderings, side by side (a Runner).
 
     Round ``r`` admits candidates until ``2 + 2r`` are active (in the order of ``jobs``),
     then runs each active completion for a slice of ``quantum * STEPS_PER_SECOND * 2^r``
@@ -479,7 +479,7 @@ def _worker(jobs, worker, workers, max_rules, quantum, deadline, fd):
                         workers=workers)
     while True:
         current = race.round
-        race.run_until(lambda race: race.round != current,
+        race.run_until(lambda race, current=current: race.round != current,
                        max(0.0, deadline - time.perf_counter()))
         records = [[i, *race._records[i]] for i in sorted(race._records)]
         if race.winner is not None:
