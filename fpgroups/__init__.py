@@ -26,6 +26,7 @@ from .errors import (BudgetExceededError, FPGroupsError, HomomorphismError,
                      ParseError, SolverError, TietzeError, UnknownExampleError,
                      UnknownGeneratorError, UnknownGroupError, UnreadableInputError,
                      VerificationError, WordTooLongError, NestingTooDeepError)
+from ._runner import Runner
 # 1: values
 from .words import Word, free_reduce
 from .presentation import Presentation
@@ -39,11 +40,11 @@ from .tietze import simplify
 from .solvers import FreeSolver, IncompleteSolverWarning, IsomorphicSolver, Solver
 # 4: invariants, rewriting, Dehn
 from .invariants import abelian_invariants, alexander_polynomial, count_homomorphisms
-from .rewriting import (KnuthBendix, RewritingSolver, RewritingSystem, knuth_bendix,
-                        search_orderings)
-from .dehn import DehnSolver, check_dehn, small_cancellation
+from .rewriting import (KnuthBendix, OrderingRace, RewritingSolver, RewritingSystem,
+                        knuth_bendix, search_orderings)
+from .dehn import DehnSearch, DehnSolver, check_dehn, small_cancellation
 # 5: recognition
-from .recognition import Recognition, recognize
+from .recognition import Recognition, RecognitionSearch, recognize
 # 6: the front door
 from .front_door import word_problem
 
@@ -71,4 +72,6 @@ __all__ = [
     "DehnSolver", "check_dehn", "small_cancellation",
     # recognition, front door
     "recognize", "Recognition", "word_problem",
+    # the runners (fpgroups._runner.Runner: run_for, run_until, finished, stopped_by)
+    "Runner", "OrderingRace", "DehnSearch", "RecognitionSearch",
 ]

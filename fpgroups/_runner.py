@@ -62,7 +62,7 @@ import time
 from abc import ABC, abstractmethod
 from collections.abc import Callable
 
-from .errors import BudgetExceededError, FPGroupsError
+from .errors import BudgetExceededError, InvalidArgumentError
 
 __all__ = ["Runner", "OutOfBudget", "check_on_budget", "budget_exceeded"]
 
@@ -161,7 +161,7 @@ class Runner(ABC):
         for name, value in (("max_seconds", max_seconds), ("max_steps", max_steps)):
             if value is not None and (isinstance(value, bool) or
                                       not isinstance(value, (int, float)) or value < 0):
-                raise FPGroupsError(f"{name} must be a non-negative number or None, got "
+                raise InvalidArgumentError(f"{name} must be a non-negative number or None, got "
                                     f"{value!r}")
         start = time.perf_counter()
         self._deadline = None if max_seconds is None else start + max_seconds
@@ -233,7 +233,7 @@ def check_on_budget(on_budget: object) -> None:
     fpgroups.errors.FPGroupsError: on_budget must be 'return' or 'raise', got 'ignore'
     """
     if on_budget not in ON_BUDGET:
-        raise FPGroupsError(f"on_budget must be 'return' or 'raise', got {on_budget!r}")
+        raise InvalidArgumentError(f"on_budget must be 'return' or 'raise', got {on_budget!r}")
 
 
 def budget_exceeded(message: str, partial: object, budget: str) -> BudgetExceededError:

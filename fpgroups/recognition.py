@@ -29,7 +29,7 @@ from dataclasses import dataclass, field
 from math import gcd
 
 from ._runner import Runner
-from .errors import InvalidPresentationError
+from .errors import InvalidPresentationError, VerificationError
 from .examples import free_abelian_group, surface_group, torus_knot_group
 from .homomorphism import Isomorphism
 from .invariants.abelian import abelian_invariants
@@ -355,7 +355,9 @@ def _conform(Q, iso, order, signs, standard) -> Isomorphism:
         if R.relators[k] != s:
             R, step = replace_relator(R, k, s)
             iso = iso.then(step)
-    assert R == standard, (R, standard)
+    if R != standard:   # the moves above reach it by construction; never return a wrong map
+        raise VerificationError(f"internal error: the moves reached {R}, not {standard}",
+                                check="recognize")
     return iso
 
 

@@ -12,6 +12,7 @@ References
 .. [1] R. C. Lyndon and P. E. Schupp, *Combinatorial Group Theory*, Springer 1977, ch. V.
 """
 
+from ._diagram_search import DehnSearch
 from .algorithm import (
                         TREFOIL_DEHN,
                         DehnReduction,
@@ -25,4 +26,4 @@ from .check import DehnCheck, check_dehn
 
 __all__ = ["DehnSolver", "DehnReduction", "Replacement", "dehn_method", "TREFOIL_DEHN",
            "symmetrized_with_provenance", "small_cancellation", "SmallCancellation",
-           "check_dehn", "DehnCheck"]
+           "check_dehn", "DehnCheck", "DehnSearch"]

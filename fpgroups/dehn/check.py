@@ -41,7 +41,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-from ..errors import SolverError
+from ..errors import SolverError, VerificationError
 from ..presentation import Presentation
 from ..proofs import Consequence
 from ..words import Word
@@ -223,7 +223,9 @@ def check_dehn(P: Presentation, max_length: int = 12, max_seconds: float = 5.0,
         system = None
         if kind == "rewriting":
             system = search.system
-            assert system.is_identity(word) is True  # never report an unchecked proof
+            if system.is_identity(word) is not True:  # never report an unchecked proof
+                raise VerificationError(f"internal error: the rewriting system does not "
+                                        f"rewrite {P.format(word)} to 1", check="check_dehn")
             reason = (f"counterexample of length {len(word)}, found by enumerating "
                       f"cyclically reduced words with trivial abelianization and proven "
                       f"trivial by rewriting: {_describe_system(P, system)} rewrites it to "

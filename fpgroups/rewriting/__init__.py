@@ -13,17 +13,12 @@ References
 """
 
 from .completion import KnuthBendix, reduce_with_trie
-from .ordering_search import (
-                              Attempt,
-                              OrderingSearch,
-                              candidate_orderings,
-                              search_orderings,
-                              search_with_new_generator,
-)
+from .ordering_search import (Attempt, OrderingRace, OrderingSearch, candidate_orderings,
+                              search_orderings, search_with_new_generator)
 from .orderings import CustomOrdering, Ordering, ShortLex, Wreath, as_ordering
 from .system import ConfluenceCheck, RewritingSolver, RewritingSystem, knuth_bendix
 
 __all__ = ["Ordering", "ShortLex", "Wreath", "CustomOrdering", "as_ordering", "KnuthBendix",
            "reduce_with_trie", "RewritingSystem", "ConfluenceCheck", "knuth_bendix",
            "RewritingSolver", "search_orderings", "search_with_new_generator",
-           "candidate_orderings", "OrderingSearch", "Attempt"]
+           "candidate_orderings", "OrderingSearch", "OrderingRace", "Attempt"]

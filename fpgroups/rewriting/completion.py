@@ -51,7 +51,7 @@ from collections.abc import Iterator
 from typing import Any
 
 from .._runner import OutOfBudget, Runner
-from ..errors import FPGroupsError
+from ..errors import InvalidArgumentError
 from ..presentation import Presentation
 from .orderings import Ordering, as_ordering, encode
 
@@ -190,12 +190,12 @@ class KnuthBendix(Runner):
                  max_rules: int | None = None, max_length: int | None = None):
         super().__init__()
         if not isinstance(presentation, Presentation):
-            raise FPGroupsError("knuth_bendix needs an fpgroups.Presentation, got "
+            raise InvalidArgumentError("knuth_bendix needs an fpgroups.Presentation, got "
                                 f"{type(presentation).__name__}")
         for name, value in (("max_rules", max_rules), ("max_length", max_length)):
             if value is not None and (isinstance(value, bool) or not isinstance(value, int)
                                       or value < 0):
-                raise FPGroupsError(f"{name} must be a non-negative integer or None, got "
+                raise InvalidArgumentError(f"{name} must be a non-negative integer or None, got "
                                     f"{value!r}")
         self.presentation = presentation
         self.ordering: Ordering = as_ordering(ordering, presentation.generators)

@@ -32,7 +32,7 @@ from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 
 from .._runner import OutOfBudget, Runner, budget_exceeded, check_on_budget
-from ..errors import FPGroupsError
+from ..errors import InvalidArgumentError
 from ..presentation import Presentation
 from ..tietze.moves import add_generator
 from .completion import KnuthBendix
@@ -172,7 +172,7 @@ def search_orderings(P: Presentation, budget: float = 2.0, *, processes: int = 1
        there are infinitely many orderings: the search is always bounded by ``budget``.
     """
     if not isinstance(P, Presentation):
-        raise FPGroupsError(f"search_orderings needs a Presentation, got {type(P).__name__}")
+        raise InvalidArgumentError(f"search_orderings needs a Presentation, got {type(P).__name__}")
     check_on_budget(on_budget)
     cands = iter(orderings) if orderings is not None else candidate_orderings(P)
     found = search_jobs(((P, o) for o in cands), budget, processes=processes,
@@ -295,7 +295,7 @@ class OrderingRace(Runner):
                  workers: int = 1):
         super().__init__()
         if isinstance(quantum, bool) or not isinstance(quantum, (int, float)) or quantum <= 0:
-            raise FPGroupsError(f"quantum must be a positive number, got {quantum!r}")
+            raise InvalidArgumentError(f"quantum must be a positive number, got {quantum!r}")
         self._jobs = itertools.islice(iter(jobs), worker, None, workers)
         self._next_index = worker
         self._stride = workers

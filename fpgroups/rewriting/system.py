@@ -36,7 +36,7 @@ from typing import Any
 
 from .._progress import completion_progress as _progress_reporter
 from .._runner import budget_exceeded, check_on_budget
-from ..errors import (FPGroupsError, InvalidArgumentError, InvalidRuleError, NotProvenError,
+from ..errors import (InvalidArgumentError, InvalidRuleError, NotProvenError,
                       SolverError)
 from ..presentation import Presentation, WordInput
 from ..proofs import conjugacy_proof
@@ -108,7 +108,7 @@ def knuth_bendix(P: Presentation, ordering: Any = None, *, max_rules: int | None
     """
     if max_seconds is not None and (isinstance(max_seconds, bool) or
                                     not isinstance(max_seconds, (int, float))):
-        raise FPGroupsError(f"max_seconds must be a number or None, got {max_seconds!r}")
+        raise InvalidArgumentError(f"max_seconds must be a number or None, got {max_seconds!r}")
     check_on_budget(on_budget)
     kb = KnuthBendix(P, ordering, max_rules=max_rules, max_length=max_length)
     reporter = _progress_reporter(progress)
