@@ -3,7 +3,7 @@
 Each subcommand lives in its own module in :mod:`fpgroups.cli.commands` and defines
 ``NAME``, ``HELP``, ``EPILOG`` (an example), ``add_arguments(parser)`` and
 ``run(args) -> int``; modules there are discovered automatically. Bad input ends with
-one line on stderr and exit code 2. Wherever a command takes a presentation it accepts
+one line on stderr and exit code 2 (:func:`run_command`, shared with ``hplan``). Wherever a command takes a presentation it accepts
 the same forms (:func:`load_presentation`): ``'<a, b | a^2, b^3>'``, a catalogue name
 (``robots3``), GAP code, SnapPy's printed group, or ``@file`` holding any of these.
 """
@@ -15,6 +15,7 @@ import importlib
 import json
 import pkgutil
 import sys
+from typing import Any, Callable, Optional
 
 from .. import examples
 from ..errors import FPGroupsError
@@ -22,7 +23,8 @@ from ..interop.snappy import from_snappy
 from ..presentation import Presentation
 from . import commands
 
-__all__ = ["main", "build_parser", "emit", "load_presentation", "PRESENTATION_HELP"]
+__all__ = ["main", "build_parser", "emit", "load_presentation", "run_command",
+           "PRESENTATION_HELP"]
 
 #: the help text of every presentation argument
 PRESENTATION_HELP = ("'<gens | relators>', a catalogue name (fpgroups.examples), GAP code, "
@@ -104,14 +106,49 @@ def main(argv: list[str] | None = None) -> int:
     if getattr(args, "_run", None) is None:
         parser.print_help()
         return 2
+    return run_command(args._run, args, prog="fpgroups")
+
+
+def run_command(run: Callable[[Any], Optional[int]], args: argparse.Namespace, *,
+                prog: str) -> int:
+    """Run one subcommand as both command lines do (``fpgroups`` and ``hplan``).
+
+    Parameters
+    ----------
+    run : callable(args) -> int or None
+        The subcommand; None counts as exit code 0.
+    args : argparse.Namespace
+        The parsed arguments; ``args.command`` names the subcommand in messages.
+    prog : str
+        The program name in messages.
+
+    Returns
+    -------
+    int
+        ``run``'s exit code; 2 after an :class:`~fpgroups.FPGroupsError` (the error's
+        first line on stderr, no traceback); 130 on Ctrl-C; 0 when the output pipe is
+        closed early (``| head``).
+
+    Examples
+    --------
+    >>> import contextlib
+    >>> def bad(args):
+    ...     raise FPGroupsError("no such thing\\nsecond line")
+    >>> with contextlib.redirect_stderr(sys.stdout):
+    ...     run_command(bad, argparse.Namespace(command="show"), prog="demo")
+    demo show: error: no such thing
+    2
+    """
+    command = getattr(args, "command", None) or ""
+    where = f"{prog} {command}".rstrip()
     try:
-        return int(args._run(args) or 0)
+        return int(run(args) or 0)
     except FPGroupsError as e:
-        first = str(e).splitlines()[0]
-        print(f"fpgroups {args.command}: error: {first}", file=sys.stderr)
+        lines = str(e).splitlines()
+        print(f"{where}: error: {lines[0] if lines else type(e).__name__}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
-        print(f"fpgroups {args.command}: interrupted", file=sys.stderr)
+        print(f"{where}: interrupted", file=sys.stderr)
         return 130
     except BrokenPipeError:  # output piped into head & co.: stop quietly
         sys.stderr.close()
