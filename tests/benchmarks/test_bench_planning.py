@@ -30,7 +30,7 @@ from _support.planning_toys import baseline_classes, baseline_graph, baseline_ro
 
 from fpgroups import Word  # noqa: E402
 from planning import grid_graph, homotopy_classes, joint_grid_graph  # noqa: E402
-from planning.braids import braid_distinct_pairs  # noqa: E402
+from planning.braid_check import braid_distinct_pairs  # noqa: E402
 from planning.labels import LabelledGraph  # noqa: E402
 
 topo = pytest.importorskip("topo")

@@ -1,6 +1,6 @@
 """Three robots: the paper's five classes, and classes proven distinct by braids.
 
-Braids (planning.braids over topo.braids: Artin's faithful action of B_3 on F_3) decide
+Braids (planning.braid_check over topo.braids: Artin's faithful action of B_3 on F_3) decide
 homotopy from the motions alone, independently of the surfaces, the words and the
 Knuth-Bendix certificate that the search relies on.
 """
@@ -16,8 +16,8 @@ import fpgroups as fg  # noqa: E402
 from fpgroups import Word  # noqa: E402
 from fpgroups.errors import PlanningError  # noqa: E402
 from planning import grid_graph, homotopy_classes, joint_grid_graph, scenarios  # noqa: E402
-from planning.braids import (braid_distinct_pairs, loop_braid,  # noqa: E402
-                             same_class_by_braids)
+from planning.braid_check import (braid_distinct_pairs, loop_braid,  # noqa: E402
+                                  same_class_by_braids)
 from _support.planning_toys import baseline_robots, validate_path  # noqa: E402
 
 
