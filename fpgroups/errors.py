@@ -28,8 +28,6 @@ __all__ = [
     "SolverError",
     "NotProvenError",
     "BudgetExceededError",
-    "PlanningError",
-    "UnreachableError",
     "MissingExtraError",
 ]
 
@@ -123,25 +121,6 @@ class NotProvenError(SolverError):
 
 class BudgetExceededError(SolverError):
     """A procedure ran out of its time, rule or length budget."""
-
-
-class PlanningError(FPGroupsError, ValueError):
-    """A planning request cannot be served: a bad graph, or a start or goal that is not
-    a free vertex of the graph.
-
-    Attributes
-    ----------
-    value : object
-        The offending start, goal, vertex or array (None when not applicable).
-    """
-
-    def __init__(self, message: str, value: object = None):
-        super().__init__(message)
-        self.value = value
-
-
-class UnreachableError(PlanningError):
-    """The goal cannot be reached from the start in the graph."""
 
 
 class MissingExtraError(FPGroupsError, ImportError):

@@ -18,16 +18,24 @@ Examples
 
 from __future__ import annotations
 
+import argparse
+import json
 import pickle
+import time
 from dataclasses import dataclass
+from functools import partial
 from typing import Any, Callable, Optional, Sequence, Union
 
 import numpy as np
 
-from fpgroups.batch import run_batch
-from fpgroups.errors import PlanningError
+import fpgroups as fg
+from fpgroups.batch import open_executor, run_batch
 
 from . import scenarios as _scenarios
+from .errors import InvalidQueryError
+from .graphs import Graph
+from .labels import LabelledGraph
+from .search import homotopy_classes
 
 __all__ = ["Query", "plan_many", "random_queries", "warm", "add_batch_parser",
            "run_batch_command"]
@@ -72,23 +80,28 @@ def plan_many(queries: Sequence[Query], *, executor: Any = None,
 
     Raises
     ------
-    PlanningError
+    InvalidQueryError
         For an unknown scenario name or a query that is not a Query.
     """
     queries = list(queries)
     for q in queries:
         if not isinstance(q, Query):
-            raise PlanningError(f"plan_many needs Query objects, got {type(q).__name__}", q)
+            raise InvalidQueryError(f"plan_many needs Query objects, got {type(q).__name__}",
+                                    q)
         if isinstance(q.scenario, str) and q.scenario not in _scenarios.SCENARIOS:
-            raise PlanningError(f"unknown scenario {q.scenario!r} (choose from "
-                                f"{', '.join(_scenarios.SCENARIOS)})", q.scenario)
-    from functools import partial
+            raise InvalidQueryError(f"unknown scenario {q.scenario!r} (choose from "
+                                    f"{', '.join(_scenarios.SCENARIOS)})", q.scenario)
     return run_batch(partial(_answer, options=options), queries, executor=executor,
                      processes=processes, progress=progress, desc="queries")
 
 
 def random_queries(scenario: str, n: int, k: int = 5, seed: int = 0) -> list[Query]:
     """``n`` queries between random free vertices of a scenario's graph (seeded).
+
+    Raises
+    ------
+    InvalidQueryError
+        For an unknown scenario or one whose graph is a joint (several robots) graph.
 
     Examples
     --------
@@ -98,10 +111,9 @@ def random_queries(scenario: str, n: int, k: int = 5, seed: int = 0) -> list[Que
     sc = _built(scenario)[0]
     graph = sc.graph
     rng = np.random.default_rng(seed)
-    from .graphs import Graph
     if not isinstance(graph, Graph):
-        raise PlanningError(f"random_queries needs a single-robot graph; {scenario!r} has "
-                            f"{type(graph).__name__}", scenario)
+        raise InvalidQueryError(f"random_queries needs a single-robot graph; {scenario!r} "
+                                f"has {type(graph).__name__}", scenario)
     picks = rng.choice(graph.n_vertices, size=(n, 2), replace=True)
     pts = graph.points(picks.ravel()).reshape(n, 2, -1)
     return [Query(a, b, k, scenario) for a, b in pts]
@@ -117,7 +129,6 @@ def warm(scenario: Union[str, Callable[[], Any]]) -> None:
 
 def add_batch_parser(sub) -> None:
     """The ``hplan batch`` subcommand (used by :mod:`planning.cli`)."""
-    import argparse
     p = sub.add_parser(
         "batch", help="answer many random start/goal queries on one map, in parallel",
         description="Answer many seeded random start/goal queries on one scenario's map "
@@ -142,14 +153,18 @@ def add_batch_parser(sub) -> None:
 
 
 def run_batch_command(args) -> int:
-    """Run ``hplan batch``; prints one line per query and the timings."""
-    import json
-    import time
+    """Run ``hplan batch``; prints one line per query and the timings.
 
-    from fpgroups.batch import open_executor
+    Raises
+    ------
+    InvalidQueryError
+        If ``--queries`` or ``--k`` is not positive.
+    MissingExtraError
+        If Dask is asked for and ``distributed`` (the ``batch`` extra) is not installed.
+    """
     if args.queries < 1 or args.k < 1:
-        raise PlanningError(f"--queries and --k must be positive (got {args.queries}, "
-                            f"{args.k})")
+        raise InvalidQueryError(f"--queries and --k must be positive (got {args.queries}, "
+                                f"{args.k})", (args.queries, args.k))
     queries = random_queries(args.scenario, args.queries, k=args.k, seed=args.seed)
     with open_executor(args.processes, args.dask_workers, args.scheduler) as executor:
         t0 = time.perf_counter()
@@ -185,16 +200,13 @@ def _built(scenario):
     key = scenario if isinstance(scenario, str) else pickle.dumps(scenario)
     hit = _CACHE.get(key)
     if hit is None:
-        from .labels import LabelledGraph
         sc = _scenarios.get(scenario) if isinstance(scenario, str) else scenario()
-        import fpgroups as fg
         solver = sc.solver if sc.solver is not None else fg.word_problem(sc.space.presentation)
         hit = _CACHE[key] = (sc, LabelledGraph(sc.graph, sc.space), solver)
     return hit
 
 
 def _answer(query: Query, options: dict) -> list:
-    from .search import homotopy_classes
     sc, lgraph, solver = _built(query.scenario)
     start, goal = (_snap(sc.graph, p) for p in (query.start, query.goal))
     return homotopy_classes(sc.graph, start, goal, sc.space, k=query.k, solver=solver,

@@ -1,4 +1,4 @@
-"""Robot paths compared by braids: an independent check of homotopy classes.
+"""A cross-check of robot homotopy classes by braids, independent of the word problem.
 
 Two motions of N point robots in the plane with the same ends are homotopic iff the
 loop ``a`` followed by ``b`` reversed is contractible in the ordered configuration
@@ -32,7 +32,7 @@ from typing import Sequence
 
 import numpy as np
 
-from fpgroups.errors import PlanningError
+from .errors import InvalidPathError, PlanningError
 
 __all__ = ["loop_braid", "same_class_by_braids", "braid_distinct_pairs"]
 
@@ -52,26 +52,28 @@ def loop_braid(a, b, attempts: int = 8) -> list[int]:
 
     Raises
     ------
+    InvalidPathError
+        If the motions are not two (T, N, 2) arrays, their ends differ, robots collide,
+        or there are more robots than supported.
     PlanningError
-        If the ends differ, robots collide, or no offset puts the loop in general
-        position within ``attempts`` tries.
+        If no offset puts the loop in general position within ``attempts`` tries.
     """
     from topo.braids import motion_braid
     from topo.errors import GeometryError
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
     if a.ndim != 3 or a.shape[1:] != b.shape[1:] or a.shape[2] != 2:
-        raise PlanningError(f"expected two (T, N, 2) robot motions, got {a.shape} and "
-                            f"{b.shape}", (a.shape, b.shape))
+        raise InvalidPathError(f"expected two (T, N, 2) robot motions, got {a.shape} and "
+                               f"{b.shape}", (a.shape, b.shape))
     if not (np.array_equal(a[0], b[0]) and np.array_equal(a[-1], b[-1])):
-        raise PlanningError("the two motions must have the same first and last "
-                            "configurations")
+        raise InvalidPathError("the two motions must have the same first and last "
+                               "configurations")
     loop = np.concatenate([a, b[::-1][1:]])
     n = loop.shape[1]
     if n > len(_DIRECTIONS):
-        raise PlanningError(f"at most {len(_DIRECTIONS)} robots are supported, got {n}", n)
+        raise InvalidPathError(f"at most {len(_DIRECTIONS)} robots are supported, got {n}", n)
     gap = _closest_approach(loop)
     if not gap > 0:
-        raise PlanningError("two robots collide along the loop", float(gap))
+        raise InvalidPathError("two robots collide along the loop", float(gap))
     for attempt in range(attempts):
         # offsets below gap / 2 keep every robot pair apart at every instant
         scale = 0.3 * gap * (0.61803 ** attempt) / n

@@ -5,7 +5,8 @@ writes the figure; ``--shorten`` also shortens the planar and 3-D paths within t
 classes. ``batch SCENARIO`` answers many random start/goal queries on one map, on local
 processes or a Dask cluster (:mod:`planning.batch`). ``--json`` prints machine-readable
 results; a progress bar is shown on long runs when stderr is a terminal; bad input ends
-with one line on stderr and exit code 2.
+with one line on stderr and exit code 2 (:func:`fpgroups.cli.run_command`, shared with
+the ``fpgroups`` command line).
 
 Examples
 --------
@@ -21,13 +22,16 @@ from __future__ import annotations
 
 import argparse
 import json
-import sys
 import time
 from typing import Optional, Sequence
 
-from fpgroups.errors import FPGroupsError
+from fpgroups._progress import progress_bar
+from fpgroups.cli import run_command
 
-from . import scenarios
+from . import plot, scenarios
+from .batch import add_batch_parser, run_batch_command
+from .errors import InvalidQueryError
+from .shortening import shorten
 
 __all__ = ["main", "build_parser"]
 
@@ -57,7 +61,6 @@ def build_parser() -> argparse.ArgumentParser:
     demo.add_argument("--json", action="store_true", help="print JSON")
     demo.add_argument("--progress", action="store_true",
                       help="print one line per search bucket (a bar is shown on terminals)")
-    from .batch import add_batch_parser
     add_batch_parser(sub)
     return parser
 
@@ -65,26 +68,14 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: Optional[Sequence[str]] = None) -> int:
     """Entry point; returns the exit status (2 on a bad request)."""
     args = build_parser().parse_args(argv)
-    try:
-        if args.command == "batch":
-            from .batch import run_batch_command
-            return run_batch_command(args)
-        return _demo(args)
-    except FPGroupsError as e:
-        print(f"hplan {args.command}: error: {str(e).splitlines()[0]}", file=sys.stderr)
-        return 2
-    except KeyboardInterrupt:
-        print(f"hplan {args.command}: interrupted", file=sys.stderr)
-        return 130
-    except BrokenPipeError:  # output piped into head & co.: stop quietly
-        sys.stderr.close()
-        return 0
+    run = run_batch_command if args.command == "batch" else _demo
+    return run_command(run, args, prog="hplan")
 
 
 def _demo(args) -> int:
     if args.k is not None and args.k < 1:
-        from fpgroups.errors import PlanningError
-        raise PlanningError(f"--k must be a positive number of classes, got {args.k}")
+        raise InvalidQueryError(f"--k must be a positive number of classes, got {args.k}",
+                                args.k)
     t0 = time.perf_counter()
     sc = scenarios.get(args.scenario)
     t1 = time.perf_counter()
@@ -93,7 +84,6 @@ def _demo(args) -> int:
     if args.progress:
         opts["progress"] = True
     else:
-        from fpgroups._progress import progress_bar
         bar = progress_bar(None, f"{sc.name} search", unit=" buckets")
         if hasattr(bar, "set_postfix_str"):  # a real bar: fed by the kernel's reports
             opts["progress"] = lambda info: (bar.update(1), bar.set_postfix(
@@ -106,7 +96,6 @@ def _demo(args) -> int:
     t2 = time.perf_counter()
     short = None
     if args.shorten and sc.name != "robots3":
-        from .shortening import shorten
         short = [shorten(p, sc.space) for p in paths]
     if args.json:
         print(json.dumps({
@@ -122,7 +111,6 @@ def _demo(args) -> int:
             extra = f"  shortened {short[i].cost:.3f}" if short else ""
             print(f"  {i + 1}  cost {p.cost:.3f}  {p.format()}{extra}")
     if args.plot:
-        from . import plot
         if sc.name == "robots3":
             fig = plot.plot_robots(paths, grid=(7, 7))
         else:

@@ -33,7 +33,7 @@ from typing import Callable, Optional
 
 import numpy as np
 
-from fpgroups.errors import PlanningError
+from .errors import InvalidGraphError, NotAFreeVertexError, NotAGraphError
 
 from .graphs import Graph
 
@@ -53,6 +53,14 @@ class JointGraph:
     n_robots : int
     stay : bool
         Whether a robot may stay in place while others move.
+
+    Raises
+    ------
+    NotAGraphError
+        If ``base`` is not a :class:`~planning.graphs.Graph`.
+    InvalidGraphError
+        If the robots cannot stand on distinct vertices, or the id space exceeds
+        :data:`MAX_JOINT_IDS`.
     """
 
     base: Graph
@@ -61,15 +69,15 @@ class JointGraph:
 
     def __post_init__(self):
         if not isinstance(self.base, Graph):
-            raise PlanningError("the base of a joint graph must be a planning.Graph",
-                                type(self.base).__name__)
+            raise NotAGraphError("the base of a joint graph must be a planning.Graph",
+                                 type(self.base).__name__)
         N, n = int(self.n_robots), self.base.n_vertices
         if N < 1 or N > n:
-            raise PlanningError(f"{N} robots cannot stand on distinct vertices of a "
-                                f"{n}-vertex graph", N)
+            raise InvalidGraphError(f"{N} robots cannot stand on distinct vertices of a "
+                                    f"{n}-vertex graph", N)
         if float(n) ** N > MAX_JOINT_IDS:
-            raise PlanningError(f"{n}^{N} joint vertex ids exceed {MAX_JOINT_IDS}; use a "
-                                "coarser base graph", n ** N)
+            raise InvalidGraphError(f"{n}^{N} joint vertex ids exceed {MAX_JOINT_IDS}; use a "
+                                    "coarser base graph", n ** N)
         deg = np.diff(self.base.indptr)
         D = int(deg.max()) if n else 0
         opts = D + (1 if self.stay else 0)
@@ -112,10 +120,16 @@ class JointGraph:
         return self.base.metric
 
     def encode(self, configs) -> np.ndarray:
-        """Joint ids of configurations given as base vertex tuples, shape (m, N)."""
+        """Joint ids of configurations given as base vertex tuples, shape (m, N).
+
+        Raises
+        ------
+        NotAFreeVertexError
+            If a base vertex is out of range.
+        """
         c = np.asarray(configs, dtype=np.int64).reshape(-1, self.n_robots)
         if c.size and (c.min() < 0 or c.max() >= self.base.n_vertices):
-            raise PlanningError(f"base vertex out of range in {c.tolist()}", c.tolist())
+            raise NotAFreeVertexError(f"base vertex out of range in {c.tolist()}", c.tolist())
         return self._encode(c)
 
     def _encode(self, c: np.ndarray) -> np.ndarray:

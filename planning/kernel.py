@@ -36,7 +36,7 @@ from typing import Callable, Iterator, Optional
 
 import numpy as np
 
-from fpgroups.errors import UnreachableError
+from .errors import UnreachableError
 
 __all__ = ["LiftedSearch"]
 

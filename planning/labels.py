@@ -23,14 +23,17 @@ Word([1, -3])
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from fpgroups import Word
-from fpgroups.errors import PlanningError
-
+from .errors import InvalidSpaceError, NotAGraphError
 from .graphs import Graph
 from .joint import JointGraph
+
+if TYPE_CHECKING:
+    from topo.space import Space
 
 __all__ = ["LabelTable", "LabelledGraph"]
 
@@ -64,17 +67,23 @@ class LabelTable:
         return np.array([self.intern(w.inverse()) for w in list(self.words)], np.int64)
 
     def intern_csr(self, offsets: np.ndarray, letters: np.ndarray) -> np.ndarray:
-        """Ids of the segments ``letters[offsets[k]:offsets[k + 1]]`` (vectorized)."""
+        """Ids of the segments ``letters[offsets[k]:offsets[k + 1]]`` (vectorized).
+
+        Raises
+        ------
+        InvalidSpaceError
+            If the space's offsets are empty or a letter is outside ``+-1..n_generators``.
+        """
         offsets = np.asarray(offsets, dtype=np.int64)
         letters = np.asarray(letters, dtype=np.int64)
         m = offsets.shape[0] - 1
         if m < 0:
-            raise PlanningError("segment offsets must have at least one entry")
+            raise InvalidSpaceError("segment offsets must have at least one entry")
         lengths = np.diff(offsets)
         G = self.n_generators
         if letters.size and (np.any(letters == 0) or np.abs(letters).max() > G):
             bad = int(letters[(letters == 0) | (np.abs(letters) > G)][0])
-            raise PlanningError(f"the space returned letter {bad}, outside +-1..{G}", bad)
+            raise InvalidSpaceError(f"the space returned letter {bad}, outside +-1..{G}", bad)
         ids = np.zeros(m, np.int64)
         short = (lengths > 0) & (lengths <= self._max_len)
         if short.any():
@@ -108,7 +117,9 @@ class LabelledGraph:
     Parameters
     ----------
     graph : Graph or JointGraph
-    space : object with ``presentation`` and ``segment_words(starts, ends)``
+    space : Space
+        Its ``presentation`` and ``segment_words(starts, ends)`` are used (and
+        ``segment_words_indexed`` when it has one).
 
     Examples
     --------
@@ -128,10 +139,10 @@ class LabelledGraph:
     ([1, 2], [Word([1]), Word([])])
     """
 
-    def __init__(self, graph, space):
+    def __init__(self, graph, space: Space):
         if not isinstance(graph, (Graph, JointGraph)):
-            raise PlanningError("expected a planning Graph or JointGraph, got "
-                                f"{type(graph).__name__}", type(graph).__name__)
+            raise NotAGraphError("expected a planning Graph or JointGraph, got "
+                                 f"{type(graph).__name__}", type(graph).__name__)
         self.graph = graph
         self.space = space
         self.labels = LabelTable(space.presentation.n_generators)

@@ -3,7 +3,9 @@
 :func:`plot_paths` draws planar scenes (obstacles, rays) and 3-D scenes (solid tori,
 their spanning disks) with each path in its own colour and its word in the legend;
 :func:`plot_robots` draws snapshots of joint robot paths as in the paper's Figure 6
-(one row per class, robots' traces up to each snapshot time). Needs the ``plot`` extra.
+(one row per class, robots' traces up to each snapshot time). Needs the ``plot`` extra
+(matplotlib): without it every figure function raises :class:`fpgroups.MissingExtraError`
+naming it.
 
 Examples
 --------
@@ -19,25 +21,39 @@ True
 
 from __future__ import annotations
 
-from typing import Optional, Sequence
+import time
+from typing import TYPE_CHECKING, Optional, Sequence
 
 import numpy as np
+
+from fpgroups.errors import MissingExtraError
+
+from .shortening import shorten
+
+if TYPE_CHECKING:
+    from topo.space import Space
 
 __all__ = ["plot_paths", "plot_robots", "save", "plot_knot_scene", "save_knot_figure"]
 
 
 def _plt():
-    import matplotlib.pyplot as plt
+    """``matplotlib.pyplot``, imported on first use (an optional dependency)."""
+    try:
+        import matplotlib.pyplot as plt
+    except ImportError:
+        raise MissingExtraError("planning.plot (figures)", "matplotlib", "plot") from None
     return plt
 
 
-def plot_paths(space, paths: Sequence, *, ax=None, title: Optional[str] = None,
+def plot_paths(space: Space, paths: Sequence, *, ax=None, title: Optional[str] = None,
                graph=None, start=None, goal=None, shortened: Optional[Sequence] = None):
     """Draw the space's obstacles and the paths (2-D or 3-D, chosen from the points).
 
     Parameters
     ----------
-    space : topo space (PlanarSpace, TorusSpace) or any object (obstacles then skipped)
+    space : Space
+        Its ``obstacles`` (disks, polygons, solid tori), ``rays`` and ``components``
+        are drawn where it has them; anything else is skipped.
     paths : sequence of HomotopyPath
     shortened : sequence of HomotopyPath, optional
         Drawn dashed over the graph paths (same colours).
@@ -45,6 +61,11 @@ def plot_paths(space, paths: Sequence, *, ax=None, title: Optional[str] = None,
     Returns
     -------
     matplotlib.figure.Figure
+
+    Raises
+    ------
+    MissingExtraError
+        If matplotlib (the ``plot`` extra) is not installed.
     """
     plt = _plt()
     dim = np.asarray(paths[0].points).shape[-1] if paths else 2
@@ -226,9 +247,13 @@ def save_knot_figure(scenario, path: str, *, k: Optional[int] = None,
     """Run a knot scenario (``planning.scenarios.trefoil()`` ...) and save its 3-D figure.
 
     Returns the file name. The title gives the grid, the number of classes and the time.
+
+    Raises
+    ------
+    MissingExtraError
+        If matplotlib (the ``plot`` extra) is not installed (checked before the search).
     """
-    import time
-    from .shortening import shorten
+    _plt()
     t0 = time.perf_counter()
     paths = scenario.run(k=k)
     elapsed = time.perf_counter() - t0

@@ -21,15 +21,19 @@ Examples
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Optional
+from typing import TYPE_CHECKING, Any, Optional
 
 import numpy as np
 
 import fpgroups as fg
 
-from .graphs import grid_graph
+from .errors import InvalidQueryError
+from .grids import grid_graph
 from .joint import joint_grid_graph
 from .search import homotopy_classes
+
+if TYPE_CHECKING:
+    from topo.space import Space
 
 __all__ = ["Scenario", "planar", "tori", "robots3", "trefoil", "hopf", "torus_knot_genus2",
            "SCENARIOS", "get", "ROBOTS3_PAPER_WORDS"]
@@ -42,7 +46,7 @@ class Scenario:
     Attributes
     ----------
     name, description : str
-    space : topo space
+    space : Space
     graph : Graph or JointGraph
     start, goal : array
         Coordinates (robots: (N, 2)).
@@ -53,7 +57,7 @@ class Scenario:
 
     name: str
     description: str
-    space: Any
+    space: Space
     graph: Any
     start: np.ndarray
     goal: np.ndarray
@@ -184,16 +188,17 @@ SCENARIOS = {"planar": planar, "planar-loops": lambda: planar(loops=True), "tori
 
 
 def get(name: str) -> Scenario:
-    """A scenario by name (``planar``, ``planar-loops``, ``tori``, ``robots3``).
+    """A scenario by name (a key of :data:`SCENARIOS`: ``planar``, ``planar-loops``,
+    ``tori``, ``robots3``, ``trefoil``, ``hopf``, ``torus-knot``).
 
     Raises
     ------
-    PlanningError
+    InvalidQueryError
         For an unknown name.
     """
     try:
-        return SCENARIOS[name]()
+        build = SCENARIOS[name]
     except KeyError:
-        from fpgroups.errors import PlanningError
-        raise PlanningError(f"unknown scenario {name!r} (choose from "
-                            f"{', '.join(SCENARIOS)})", name) from None
+        raise InvalidQueryError(f"unknown scenario {name!r} (choose from "
+                                f"{', '.join(SCENARIOS)})", name) from None
+    return build()

@@ -34,21 +34,26 @@ Examples
 from __future__ import annotations
 
 import itertools
+import sys
 import warnings
 from dataclasses import dataclass, field
-from typing import Callable, Iterator, Optional, Union
+from typing import TYPE_CHECKING, Callable, Iterator, Optional, Union
 
 import numpy as np
 
 import fpgroups as fg
 from fpgroups import Presentation, Word
-from fpgroups.errors import PlanningError
+from fpgroups.errors import VerificationError
 
 from .classes import ClassTable
+from .errors import InvalidQueryError, NotAFreeVertexError, NotAGraphError, UnreachableError
 from .graphs import Graph
 from .joint import JointGraph
 from .kernel import LiftedSearch
 from .labels import LabelledGraph
+
+if TYPE_CHECKING:
+    from topo.space import Space
 
 __all__ = ["HomotopyPath", "homotopy_classes", "iter_homotopy_classes",
            "shortest_path_in_class", "shortest_loops", "ClassesMayRepeatWarning"]
@@ -102,7 +107,8 @@ class HomotopyPath:
         return len(self.nodes)
 
 
-def homotopy_classes(graph, start, goal, space, k: int = 5, **options) -> list[HomotopyPath]:
+def homotopy_classes(graph, start, goal, space: Space, k: int = 5,
+                     **options) -> list[HomotopyPath]:
     """The ``k`` cheapest paths in pairwise distinct homotopy classes, cheapest first.
 
     Parameters
@@ -110,9 +116,10 @@ def homotopy_classes(graph, start, goal, space, k: int = 5, **options) -> list[H
     graph : Graph, JointGraph, or networkx graph with node attribute 'pos'
     start, goal : int (vertex) or coordinates (a point; for robots, an (N, d) array)
         Coordinates are snapped to the nearest vertex, which must be free.
-    space : object
-        ``presentation``, ``segment_words(starts, ends)`` and, to validate start and
-        goal given as coordinates, ``free_points`` (the topo spaces).
+    space : Space
+        Its ``presentation``, ``segment_words(starts, ends)`` and, to validate start and
+        goal given as coordinates, ``free_points`` are used (the topo spaces, or any
+        object with these).
     k : int
         Number of classes (fewer are returned only if the lifted graph is finite).
     **options
@@ -124,18 +131,22 @@ def homotopy_classes(graph, start, goal, space, k: int = 5, **options) -> list[H
 
     Raises
     ------
-    PlanningError
-        Start or goal not a free vertex, bad options.
+    NotAFreeVertexError
+        Start or goal not a free vertex of the graph.
+    InvalidQueryError
+        Bad options (``k``, heuristic, a solver for another presentation).
+    NotAGraphError
+        ``graph`` is not a graph.
     UnreachableError
         No path from start to goal (within ``max_cost``).
     """
     if int(k) < 1:
-        raise PlanningError(f"k must be a positive number of classes, got {k}", k)
+        raise InvalidQueryError(f"k must be a positive number of classes, got {k}", k)
     return list(itertools.islice(iter_homotopy_classes(graph, start, goal, space, **options),
                                  int(k)))
 
 
-def iter_homotopy_classes(graph, start, goal, space, *, solver: Optional[fg.Solver] = None,
+def iter_homotopy_classes(graph, start, goal, space: Space, *, solver: Optional[fg.Solver] = None,
                           heuristic: Union[str, Callable, None] = "auto",
                           target=None, max_cost: float = np.inf,
                           max_classes_per_vertex: Optional[int] = None,
@@ -171,9 +182,9 @@ def iter_homotopy_classes(graph, start, goal, space, *, solver: Optional[fg.Solv
     if solver is None:
         solver = fg.word_problem(space.presentation)
     if solver.presentation.n_generators != space.presentation.n_generators:
-        raise PlanningError("the solver's presentation has "
-                            f"{solver.presentation.n_generators} generators, the space's "
-                            f"{space.presentation.n_generators}")
+        raise InvalidQueryError("the solver's presentation has "
+                                f"{solver.presentation.n_generators} generators, the space's "
+                                f"{space.presentation.n_generators}", solver.presentation)
     classes = ClassTable(solver)
     if classes.mode == "unproven":
         warnings.warn(f"solver {solver.method!r} is not known to be complete: returned "
@@ -205,7 +216,8 @@ def iter_homotopy_classes(graph, start, goal, space, *, solver: Optional[fg.Solv
             return
 
 
-def shortest_path_in_class(graph, start, goal, space, word, **options) -> HomotopyPath:
+def shortest_path_in_class(graph, start, goal, space: Space, word,
+                           **options) -> HomotopyPath:
     """The cheapest path from ``start`` to ``goal`` in the class of ``word``.
 
     Raises
@@ -215,10 +227,11 @@ def shortest_path_in_class(graph, start, goal, space, word, **options) -> Homoto
     """
     for path in iter_homotopy_classes(graph, start, goal, space, target=word, **options):
         return path
-    raise fg.errors.UnreachableError(f"no path in the class of {word!r} was found", word)
+    raise UnreachableError(f"no path in the class of {word!r} was found", word)
 
 
-def shortest_loops(graph, base, space, k: int = 5, **options) -> list[HomotopyPath]:
+def shortest_loops(graph, base, space: Space, k: int = 5,
+                   **options) -> list[HomotopyPath]:
     """The ``k`` cheapest non-trivial loops at ``base`` in distinct classes (a class
     and its inverse are different classes: each loop is also found reversed)."""
     return homotopy_classes(graph, base, base, space, k, **options)
@@ -230,36 +243,36 @@ def _as_graph(graph):
         return graph
     if hasattr(graph, "nodes") and hasattr(graph, "edges"):
         return Graph.from_networkx(graph)
-    raise PlanningError(f"expected a planning Graph, JointGraph or networkx graph, got "
-                        f"{type(graph).__name__}", type(graph).__name__)
+    raise NotAGraphError(f"expected a planning Graph, JointGraph or networkx graph, got "
+                         f"{type(graph).__name__}", type(graph).__name__)
 
 
-def _vertex(graph, where, space, role: str) -> int:
+def _vertex(graph, where, space: Space, role: str) -> int:
     if isinstance(where, (int, np.integer)):
         v = int(where)
         if not 0 <= v < graph.n_vertices:
-            raise PlanningError(f"{role} vertex {v} is not in the graph (0..{graph.n_vertices - 1})",
-                                v)
+            raise NotAFreeVertexError(f"{role} vertex {v} is not in the graph "
+                                      f"(0..{graph.n_vertices - 1})", v)
         if isinstance(graph, JointGraph) and not graph.is_free([v])[0]:
-            raise PlanningError(f"{role} vertex {v} puts two robots on one vertex", v)
+            raise NotAFreeVertexError(f"{role} vertex {v} puts two robots on one vertex", v)
         return v
     point = np.asarray(where, dtype=float)
     free = getattr(space, "free_points", None)
     if free is not None:
         ok = np.asarray(free(point[None] if point.ndim < 3 else point)).reshape(-1)
         if not ok.all():
-            raise PlanningError(f"{role} {point.tolist()} is not in the free space "
-                                "(inside an obstacle or a collision)", point.tolist())
+            raise NotAFreeVertexError(f"{role} {point.tolist()} is not in the free space "
+                                      "(inside an obstacle or a collision)", point.tolist())
     v = graph.nearest(point)
     near = graph.points([v])[0]
     _, _, w, _ = graph.expand(np.array([v], np.int64))
     reach = 0.5 * (float(w.max()) if w.size else 1.0)
     if np.abs(near - point.reshape(near.shape)).max() > reach + 1e-12:
-        raise PlanningError(f"{role} {point.tolist()} is not near a free vertex of the graph "
-                            f"(nearest: {near.tolist()})", point.tolist())
+        raise NotAFreeVertexError(f"{role} {point.tolist()} is not near a free vertex of the "
+                                  f"graph (nearest: {near.tolist()})", point.tolist())
     if isinstance(graph, JointGraph) and not graph.is_free([v])[0]:
-        raise PlanningError(f"{role} {point.tolist()} puts two robots on one vertex",
-                            point.tolist())
+        raise NotAFreeVertexError(f"{role} {point.tolist()} puts two robots on one vertex",
+                                  point.tolist())
     return v
 
 
@@ -269,8 +282,8 @@ def _heuristic(graph, goal: int, heuristic):
     if heuristic == "auto":
         heuristic = graph.metric
     if heuristic not in ("euclidean", "manhattan", None):
-        raise PlanningError(f"unknown heuristic {heuristic!r} (use 'auto', 'euclidean', "
-                            "'manhattan', None or a function)", heuristic)
+        raise InvalidQueryError(f"unknown heuristic {heuristic!r} (use 'auto', 'euclidean', "
+                                "'manhattan', None or a function)", heuristic)
     return graph.heuristic(goal, heuristic)
 
 
@@ -280,7 +293,7 @@ def _make_path(graph, lgraph, classes, solver, nodes, cost, c, found) -> Homotop
     word = lgraph.path_word(points) if len(nodes) > 1 else Word()
     nf = solver.normal_form(word)
     if classes.intern(word) != c:
-        raise fg.errors.VerificationError(
+        raise VerificationError(
             f"internal error: the word {word!r} of the path found for class {c} is not in "
             "that class", "path word")
     distinct = True
@@ -293,7 +306,6 @@ def _make_path(graph, lgraph, classes, solver, nodes, cost, c, found) -> Homotop
 
 
 def _print_progress(info: dict) -> None:
-    import sys
     print(f"[planning] f<={info['f']:.3f} classes={info['classes']} "
           f"expanded={info['expanded']} arcs={info['arcs']} {info['seconds']:.2f}s",
           file=sys.stderr)

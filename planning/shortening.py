@@ -30,13 +30,19 @@ Examples
 from __future__ import annotations
 
 import dataclasses
-from typing import Optional
+from typing import TYPE_CHECKING, Optional
 
 import numpy as np
 
 import fpgroups as fg
 from fpgroups import Word
-from fpgroups.errors import PlanningError, VerificationError
+from fpgroups.errors import VerificationError
+
+from .errors import InvalidPathError
+from .search import HomotopyPath
+
+if TYPE_CHECKING:
+    from topo.space import Space
 
 __all__ = ["shorten", "polyline_length"]
 
@@ -49,14 +55,15 @@ def polyline_length(points: np.ndarray) -> float:
     return float(np.linalg.norm(np.diff(p, axis=0), axis=-1).sum())
 
 
-def shorten(path, space, *, solver: Optional[fg.Solver] = None, rounds: int = 4,
+def shorten(path, space: Space, *, solver: Optional[fg.Solver] = None, rounds: int = 4,
             densify: int = 3):
     """Shorten a path within its homotopy class (end points fixed).
 
     Parameters
     ----------
     path : HomotopyPath or array (T, d) / (T, N, d)
-    space : object with ``free_segments``, ``segment_words`` and ``presentation``
+    space : Space
+        Its ``free_segments``, ``segment_words`` and ``presentation`` are used.
     solver : fpgroups.Solver, optional
         Compares words (default ``fg.word_problem(space.presentation)``).
     rounds : int
@@ -68,15 +75,16 @@ def shorten(path, space, *, solver: Optional[fg.Solver] = None, rounds: int = 4,
 
     Raises
     ------
+    InvalidPathError
+        If the path has no point.
     VerificationError
         If the shortened path's word is not equal to the original's (never expected).
     """
-    from .search import HomotopyPath
     is_path = isinstance(path, HomotopyPath)
     pts = np.array(path.points if is_path else path, dtype=float)
     if pts.ndim < 2 or pts.shape[0] < 1:
-        raise PlanningError(f"a path needs at least one point, got shape {pts.shape}",
-                            pts.shape)
+        raise InvalidPathError(f"a path needs at least one point, got shape {pts.shape}",
+                               pts.shape)
     if solver is None:
         solver = fg.word_problem(space.presentation)
     before = _word(space, pts)
@@ -96,7 +104,7 @@ def shorten(path, space, *, solver: Optional[fg.Solver] = None, rounds: int = 4,
                                word=after, normal_form=solver.normal_form(after))
 
 
-def _word(space, pts) -> Word:
+def _word(space: Space, pts) -> Word:
     if pts.shape[0] < 2:
         return Word()
     _, letters = space.segment_words(pts[:-1], pts[1:])
@@ -113,7 +121,7 @@ def _densify(pts: np.ndarray, k: int) -> np.ndarray:
     return np.concatenate([inner.reshape((-1,) + pts.shape[1:]), pts[-1:]])
 
 
-def _pull(pts: np.ndarray, space, solver) -> np.ndarray:
+def _pull(pts: np.ndarray, space: Space, solver) -> np.ndarray:
     """One greedy pass: from each kept point, the farthest valid shortcut."""
     T = pts.shape[0]
     if T < 3:

@@ -11,7 +11,8 @@ import pytest
 import fpgroups as fg
 from fpgroups.batch import as_executor, check_dehn_many, run_batch
 from fpgroups._progress import progress_bar
-from fpgroups.errors import FPGroupsError, PlanningError
+from fpgroups.errors import FPGroupsError
+from planning.errors import PlanningError
 from planning.batch import Query, plan_many, random_queries
 
 NAMES = ["F2", "Z2", "surface2", "robots3", "trefoil"]

@@ -14,10 +14,10 @@ topo = pytest.importorskip("topo")
 
 import fpgroups as fg  # noqa: E402
 from fpgroups import Word  # noqa: E402
-from fpgroups.errors import PlanningError  # noqa: E402
 from planning import grid_graph, homotopy_classes, joint_grid_graph, scenarios  # noqa: E402
 from planning.braid_check import (braid_distinct_pairs, loop_braid,  # noqa: E402
                                   same_class_by_braids)
+from planning.errors import PlanningError  # noqa: E402
 from _support.planning_toys import baseline_robots, validate_path  # noqa: E402
 
 
