@@ -10,15 +10,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-topo = pytest.importorskip("topo")
-
-import fpgroups as fg  # noqa: E402
-from fpgroups import Word  # noqa: E402
-from planning import grid_graph, homotopy_classes, joint_grid_graph, scenarios  # noqa: E402
-from planning.braid_check import (braid_distinct_pairs, loop_braid,  # noqa: E402
-                                  same_class_by_braids)
-from planning.errors import PlanningError  # noqa: E402
-from _support.planning_toys import baseline_robots, validate_path  # noqa: E402
+import fpgroups as fg
+from fpgroups import Word
+from planning import grid_graph, homotopy_classes, joint_grid_graph, scenarios
+from planning.braid_check import braid_distinct_pairs, loop_braid, same_class_by_braids
+from planning.errors import InvalidPathError
+import topo
+from _support.planning_toys import baseline_robots, validate_path
 
 
 @pytest.fixture(scope="module")
@@ -107,10 +105,10 @@ def test_loop_braid_is_a_pure_braid(row_paths):
 
 def test_loop_braid_bad_inputs(row_paths):
     a = row_paths[0].points
-    with pytest.raises(PlanningError, match="same first and last"):
+    with pytest.raises(InvalidPathError, match="same first and last"):
         loop_braid(a, a[:-1])
-    with pytest.raises(PlanningError, match="motions"):
+    with pytest.raises(InvalidPathError, match="motions"):
         loop_braid(a[:, :, 0], a[:, :, 0])
     clash = np.array([[[0., 0.], [2., 0.]], [[1., 0.], [1., 0.]], [[0., 0.], [2., 0.]]])
-    with pytest.raises(PlanningError, match="collide"):
+    with pytest.raises(InvalidPathError, match="collide"):
         loop_braid(clash, clash)

@@ -7,13 +7,11 @@ import json
 import numpy as np
 import pytest
 
-topo = pytest.importorskip("topo")
-
-import fpgroups as fg  # noqa: E402
-from planning import scenarios, shorten  # noqa: E402
-from planning.classes import abelian_key_matrix  # noqa: E402
-from planning.cli import main  # noqa: E402
-from _support.planning_toys import validate_path  # noqa: E402
+import fpgroups as fg
+from planning import scenarios, shorten
+from planning.classes import abelian_key_matrix
+from planning.cli import main
+from _support.planning_toys import validate_path
 
 
 @pytest.fixture(scope="module")
@@ -55,11 +53,10 @@ def test_tori_four_classes():
 
 
 def test_robots3_five_distinct_classes():
+    # the headline claim: the front door decides the robots' group (Z x F2) with a
+    # canonical, complete solver; a SolverError here is a regression and fails
     sc = scenarios.robots3()
-    try:
-        solver = fg.word_problem(sc.space.presentation)
-    except fg.SolverError as e:
-        pytest.skip(f"front door cannot solve the robots' group yet: {e}")
+    solver = fg.word_problem(sc.space.presentation)
     assert solver.canonical and solver.complete is True
     paths = sc.run(solver=solver)
     s, g = sc.graph.nearest(sc.start), sc.graph.nearest(sc.goal)
@@ -79,7 +76,7 @@ def test_robots3_five_distinct_classes():
 
 
 def test_cli_json_and_plot(tmp_path, capsys):
-    pytest.importorskip("matplotlib")
+    pytest.importorskip("matplotlib", reason="figures need the plot extra (matplotlib)")
     out = tmp_path / "fig.png"
     assert main(["demo", "planar", "--k", "3", "--json", "--shorten", "--plot", str(out)]) == 0
     data = json.loads(capsys.readouterr().out)
