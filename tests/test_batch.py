@@ -12,7 +12,7 @@ import fpgroups as fg
 from fpgroups.batch import as_executor, check_dehn_many, run_batch
 from fpgroups._progress import progress_bar
 from fpgroups.errors import FPGroupsError
-from planning.errors import PlanningError
+from planning.errors import InvalidQueryError
 from planning.batch import Query, plan_many, random_queries
 
 NAMES = ["F2", "Z2", "surface2", "robots3", "trefoil"]
@@ -97,9 +97,9 @@ def test_bad_arguments_are_typed_errors():
         run_batch(abs, [1], processes=0)
     with pytest.raises(FPGroupsError, match="executor"):
         as_executor(object())
-    with pytest.raises(PlanningError, match="nowhere"):
+    with pytest.raises(InvalidQueryError, match="nowhere"):
         plan_many([Query([0, 0], [1, 1], scenario="nowhere")], processes=1)
-    with pytest.raises(PlanningError, match="Query"):
+    with pytest.raises(InvalidQueryError, match="Query"):
         plan_many([([0, 0], [1, 1])], processes=1)
 
 
@@ -116,5 +116,5 @@ def test_random_queries_are_seeded_and_on_the_graph():
     a, b = random_queries("planar", 4, seed=3), random_queries("planar", 4, seed=3)
     assert [np.allclose(x.start, y.start) and np.allclose(x.goal, y.goal)
             for x, y in zip(a, b)] == [True] * 4
-    with pytest.raises(PlanningError, match="single-robot"):
+    with pytest.raises(InvalidQueryError, match="single-robot"):
         random_queries("robots3", 2)

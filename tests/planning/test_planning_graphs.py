@@ -10,7 +10,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from planning import Graph, PlanningError, grid_graph, joint_grid_graph
+from planning import Graph, InvalidGraphError, grid_graph, joint_grid_graph
 from planning.labels import LabelledGraph, LabelTable
 from _support.planning_toys import DiskRaySpace
 
@@ -55,20 +55,20 @@ def test_networkx_roundtrip():
     assert G.n_arcs == 2 * H.number_of_edges()
     D = G.to_networkx()
     assert D.number_of_edges() == G.n_arcs
-    with pytest.raises(PlanningError, match="no 'pos'"):
+    with pytest.raises(InvalidGraphError, match="no 'pos'"):
         Graph.from_networkx(nx.path_graph(3))
 
 
 def test_bad_graph_inputs():
-    with pytest.raises(PlanningError, match="connectivity"):
+    with pytest.raises(InvalidGraphError, match="connectivity"):
         grid_graph((3, 3), connectivity=6)
-    with pytest.raises(PlanningError, match="shape"):
+    with pytest.raises(InvalidGraphError, match="shape"):
         grid_graph((3,))
-    with pytest.raises(PlanningError, match="mask"):
+    with pytest.raises(InvalidGraphError, match="mask"):
         grid_graph((3, 3), free=np.ones((2, 2), bool))
-    with pytest.raises(PlanningError, match="weight"):
+    with pytest.raises(InvalidGraphError, match="weight"):
         Graph(np.zeros((2, 2)), [0, 1, 2], [1, 0], [1.0, -1.0])
-    with pytest.raises(PlanningError, match="not a vertex"):
+    with pytest.raises(InvalidGraphError, match="not a vertex"):
         Graph(np.zeros((2, 2)), [0, 1, 2], [1, 5], [1.0, 1.0])
 
 

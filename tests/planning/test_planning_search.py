@@ -14,9 +14,9 @@ from hypothesis import strategies as st
 import fpgroups as fg
 from fpgroups import Word
 from fpgroups.solvers.base import Solver
-from planning import (ClassesMayRepeatWarning, PlanningError, UnreachableError, grid_graph,
-                      homotopy_classes, iter_homotopy_classes, shortest_loops,
-                      shortest_path_in_class)
+from planning import (ClassesMayRepeatWarning, InvalidQueryError, NotAFreeVertexError,
+                      UnreachableError, grid_graph, homotopy_classes, iter_homotopy_classes,
+                      shortest_loops, shortest_path_in_class)
 from planning.classes import ClassTable
 from _support.planning_toys import DiskRaySpace, baseline_classes, baseline_graph, validate_path
 
@@ -127,13 +127,13 @@ def test_lazy_generator_and_progress(grid_one):
 
 
 def test_errors(grid_one):
-    with pytest.raises(PlanningError, match="not in the free space"):
+    with pytest.raises(NotAFreeVertexError, match="not in the free space"):
         homotopy_classes(grid_one, (3.5, 3.5), (7, 7), ONE)
-    with pytest.raises(PlanningError, match="not in the graph"):
+    with pytest.raises(NotAFreeVertexError, match="not in the graph"):
         homotopy_classes(grid_one, 10_000, 0, ONE)
-    with pytest.raises(PlanningError, match="k must be"):
+    with pytest.raises(InvalidQueryError, match="k must be"):
         homotopy_classes(grid_one, 0, 1, ONE, k=0)
-    with pytest.raises(PlanningError, match="unknown heuristic"):
+    with pytest.raises(InvalidQueryError, match="unknown heuristic"):
         homotopy_classes(grid_one, 0, 1, ONE, heuristic="chebyshev")
     mask = np.ones((6, 6), bool)
     mask[3, :] = False                                   # a wall: two components
@@ -198,7 +198,7 @@ def test_incomplete_solver_warns_and_marks(grid_one):
 
 
 def test_solver_for_other_presentation_rejected(grid_one):
-    with pytest.raises(PlanningError, match="generators"):
+    with pytest.raises(InvalidQueryError, match="generators"):
         homotopy_classes(grid_one, 0, 5, ONE, solver=fg.word_problem(
             fg.Presentation.parse("<a, b>")))
 
