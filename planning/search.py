@@ -134,7 +134,8 @@ def homotopy_classes(graph, start, goal, space: Space, k: int = 5,
     NotAFreeVertexError
         Start or goal not a free vertex of the graph.
     InvalidQueryError
-        Bad options (``k``, heuristic, a solver for another presentation).
+        Bad options (``k``, heuristic, a solver for another presentation, a bucket width
+        or class cap that is not positive).
     NotAGraphError
         ``graph`` is not a graph.
     UnreachableError
@@ -179,6 +180,13 @@ def iter_homotopy_classes(graph, start, goal, space: Space, *, solver: Optional[
     """
     graph = _as_graph(graph)
     s, g = _vertex(graph, start, space, "start"), _vertex(graph, goal, space, "goal")
+    if bucket_width is not None and not float(bucket_width) > 0:
+        raise InvalidQueryError(f"bucket_width must be positive, got {bucket_width}",
+                                bucket_width)
+    if max_classes_per_vertex is not None and int(max_classes_per_vertex) < 1:
+        raise InvalidQueryError("max_classes_per_vertex must be a positive number of "
+                                f"classes, got {max_classes_per_vertex}",
+                                max_classes_per_vertex)
     if solver is None:
         solver = fg.word_problem(space.presentation)
     if solver.presentation.n_generators != space.presentation.n_generators:
@@ -195,7 +203,8 @@ def iter_homotopy_classes(graph, start, goal, space: Space, *, solver: Optional[
     h = _heuristic(graph, g, heuristic)
     if bucket_width is None:
         _, _, w0, _ = graph.expand(np.array([s], np.int64))
-        bucket_width = float(w0.max()) if w0.size else 1.0
+        # (a start whose arcs all weigh 0 would give width 0, and the kernel divides by it)
+        bucket_width = float(w0.max()) if w0.size and w0.max() > 0 else 1.0
     if progress is True:
         progress = _print_progress
     target_id = None

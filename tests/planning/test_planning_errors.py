@@ -203,3 +203,19 @@ def test_hplan_bad_k_is_one_line_and_exit_2(capsys):
     assert planning.cli.main(["demo", "planar", "--k", "0"]) == 2
     err = capsys.readouterr().err
     assert err == "hplan demo: error: --k must be a positive number of classes, got 0\n"
+
+
+def test_search_options_are_checked_before_any_work():
+    G = grid_graph((3, 3), connectivity=4)
+    with pytest.raises(InvalidQueryError, match="bucket_width") as e:
+        homotopy_classes(G, 0, 8, ONE, bucket_width=0)
+    assert e.value.value == 0
+    with pytest.raises(InvalidQueryError, match="max_classes_per_vertex"):
+        homotopy_classes(G, 0, 8, ONE, max_classes_per_vertex=0)
+
+
+def test_a_start_whose_arcs_all_weigh_nothing_still_searches():
+    pos = [[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]]
+    G = Graph.from_arcs(pos, [0, 1, 1, 2], [1, 0, 2, 1], [0.0, 0.0, 1.0, 1.0])
+    [path] = homotopy_classes(G, 0, 2, DiskRaySpace([((1.0, 5.0), 0.5)]), k=1)
+    assert path.cost == 1.0 and path.nodes == (0, 1, 2)
