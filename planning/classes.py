@@ -30,7 +30,6 @@ from __future__ import annotations
 from typing import Optional
 
 import numpy as np
-import sympy
 
 from fpgroups import Word
 from fpgroups.solvers.base import Solver
@@ -49,6 +48,9 @@ def abelian_key_matrix(presentation) -> np.ndarray:
     >>> abelian_key_matrix(fg.Presentation.parse("<a, b | a b a^-1 b^-1 a>")).tolist()
     [[0, 1]]
     """
+    # a base dependency, imported here (as in fpgroups.invariants): it takes longer to
+    # import than the rest of planning, and only this function needs it
+    import sympy
     n = presentation.n_generators
     rel = [list(r.exponent_sums(n)) for r in presentation.relators]
     rel = [row for row in rel if any(row)]
