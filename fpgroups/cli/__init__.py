@@ -3,9 +3,10 @@
 Each subcommand lives in its own module in :mod:`fpgroups.cli.commands` and defines
 ``NAME``, ``HELP``, ``EPILOG`` (an example), ``add_arguments(parser)`` and
 ``run(args) -> int``; modules there are discovered automatically. Bad input ends with
-one line on stderr and exit code 2 (:func:`run_command`, shared with ``hplan``). Wherever a command takes a presentation it accepts
-the same forms (:func:`load_presentation`): ``'<a, b | a^2, b^3>'``, a catalogue name
-(``robots3``), GAP code, SnapPy's printed group, or ``@file`` holding any of these.
+one line on stderr and exit code 2 (:func:`run_command`, shared with ``hplan``). Wherever
+a command takes a presentation it accepts the same forms (:func:`load_presentation`):
+``'<a, b | a^2, b^3>'``, a catalogue name (``robots3``), GAP code, SnapPy's printed
+group, or ``@file`` holding any of these.
 """
 
 from __future__ import annotations
