@@ -48,6 +48,8 @@ def abelian_key_matrix(presentation) -> np.ndarray:
     >>> abelian_key_matrix(fg.Presentation.parse("<a, b | a b a^-1 b^-1 a>")).tolist()
     [[0, 1]]
     """
+    # a base dependency, imported here (as in fpgroups.invariants): it takes longer to
+    # import than the rest of planning, and only this function needs it
     import sympy
     n = presentation.n_generators
     rel = [list(r.exponent_sums(n)) for r in presentation.relators]
