@@ -32,6 +32,10 @@ from typing import Sequence
 
 import numpy as np
 
+from fpgroups.braids import braid_is_trivial
+from topo.coordination.braids import motion_braid
+from topo.errors import GeometryError
+
 from .errors import InvalidPathError, PlanningError
 
 __all__ = ["loop_braid", "same_class_by_braids", "braid_distinct_pairs"]
@@ -58,8 +62,6 @@ def loop_braid(a, b, attempts: int = 8) -> list[int]:
     PlanningError
         If no offset puts the loop in general position within ``attempts`` tries.
     """
-    from topo.coordination.braids import motion_braid
-    from topo.errors import GeometryError
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
     if a.ndim != 3 or a.shape[1:] != b.shape[1:] or a.shape[2] != 2:
         raise InvalidPathError(f"expected two (T, N, 2) robot motions, got {a.shape} and "
@@ -87,7 +89,6 @@ def loop_braid(a, b, attempts: int = 8) -> list[int]:
 
 def same_class_by_braids(a, b) -> bool:
     """True iff motions ``a`` and ``b`` (same ends) are homotopic, decided by braids."""
-    from fpgroups.braids import braid_is_trivial
     return braid_is_trivial(loop_braid(a, b), np.asarray(a).shape[1])
 
 

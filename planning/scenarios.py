@@ -26,6 +26,9 @@ from typing import TYPE_CHECKING, Any, Optional
 import numpy as np
 
 import fpgroups as fg
+from topo import CoordinationSpace, PlanarSpace, TorusSpace
+from topo import knot_catalogue as kc
+from topo.knots import LinkComplement
 
 from .errors import InvalidQueryError
 from .grids import grid_graph
@@ -76,7 +79,6 @@ def planar(loops: bool = False, spacing: float = 1.0) -> Scenario:
 
     With ``loops=True`` the start is also the goal: the shortest non-trivial loops.
     """
-    from topo import PlanarSpace
     space = PlanarSpace(
         polygons=[np.array([[44.0, 42.0], [60.0, 46.0], [56.0, 60.0], [42.0, 56.0]]),
                   np.array([[14.0, 18.0], [34.0, 14.0], [26.0, 34.0]])],
@@ -95,7 +97,6 @@ def planar(loops: bool = False, spacing: float = 1.0) -> Scenario:
 
 def tori(spacing: float = 0.5) -> Scenario:
     """Figure 4(d): two unlinked solid tori; paths from one side to the other."""
-    from topo import TorusSpace
     space = TorusSpace(tori=[((0.0, 0.0, 0.0), (0.0, 0.0, 1.0), 2.5, 0.6),
                              ((7.0, 0.0, 0.0), (1.0, 0.0, 0.0), 2.5, 0.6)])
     lo = np.array([-4.0, -4.0, -4.0])
@@ -133,7 +134,6 @@ def robots3(start=None, goal=None) -> Scenario:
     u23 u13+^-1 u23^-1 (cost 8), u23 and u13-^-1 u12^-1 (12), u23 u13+^-1 (14). The paper
     lists them in another order (the empty word last); its figure gives no coordinates.
     """
-    from topo import CoordinationSpace
     space = CoordinationSpace(3)
     graph = joint_grid_graph(grid_graph((7, 7), connectivity=4), 3)
     start = ROBOTS3_START if start is None else np.asarray(start, dtype=float)
@@ -144,7 +144,6 @@ def robots3(start=None, goal=None) -> Scenario:
 
 def _knot_scenario(name, description, polygons, radius, resolution, k, lo=-4.5, hi=4.5,
                    graph=None):
-    from topo.knots import LinkComplement
     space = LinkComplement.from_polygons(polygons, radius=radius) if graph is None else \
         LinkComplement.from_graph(*graph, radius=radius)
     spacing = (hi - lo) / (resolution - 1)
@@ -157,14 +156,12 @@ def _knot_scenario(name, description, polygons, radius, resolution, k, lo=-4.5, 
 
 def trefoil(resolution: int = 100) -> Scenario:
     """Figure 7(a): the trefoil complement on a resolution^3 26-connected grid, 5 classes."""
-    from topo import knot_catalogue as kc
     return _knot_scenario("trefoil", "Figure 7(a): trefoil complement, cubical grid",
                           kc.trefoil(), 0.35, resolution, 5)
 
 
 def hopf(resolution: int = 100) -> Scenario:
     """Figure 7(b): the Hopf link complement on a resolution^3 grid, 5 classes."""
-    from topo import knot_catalogue as kc
     return _knot_scenario("hopf", "Figure 7(b): Hopf link complement, cubical grid",
                           [c - [1.0, 0.0, 0.0] for c in kc.hopf()], 0.35, resolution, 5)
 
@@ -176,7 +173,6 @@ def torus_knot_genus2(resolution: int = 40) -> Scenario:
     (:func:`topo.knot_catalogue.torus_knot_genus2`); the complement's group has
     H1 = Z^3 and a confluent rewriting system (front door), 20 classes.
     """
-    from topo import knot_catalogue as kc
     return _knot_scenario("torus-knot", "Figure 7(c): (3,8) torus knot linked with a "
                           "genus-2 obstacle", None, 0.12, resolution, 20,
                           graph=kc.torus_knot_genus2())

@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from planning import PlanningError
+from .errors import PlanningError
 
 __all__ = ["validate_path"]
 

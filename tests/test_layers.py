@@ -193,3 +193,47 @@ def test_the_walk_sees_function_level_imports():
     """The walk must not be blind: the sanctioned back-edge is function-level."""
     assert any(a == "fpgroups.presentation" and b.startswith("fpgroups.interop")
                for a, b, _, _ in EDGES)
+
+
+def _top_level_imports(tree: ast.Module) -> set[int]:
+    """Ids of imports at module level, in ``if TYPE_CHECKING:`` blocks included."""
+    top: set[int] = set()
+    for node in tree.body:
+        if isinstance(node, (ast.Import, ast.ImportFrom)):
+            top.add(id(node))
+        elif isinstance(node, ast.If):
+            top.update(id(n) for n in node.body if isinstance(n, (ast.Import, ast.ImportFrom)))
+    return top
+
+
+#: function-level imports of our own modules that are allowed: Presentation's I/O methods
+LAZY_OK = {("fpgroups.presentation", "fpgroups.interop")}
+
+
+@pytest.mark.parametrize("package", PACKAGES)
+def test_own_imports_sit_at_the_top(package):
+    bad = []
+    for name, path in MODULES.items():
+        if name.split(".")[0] != package:
+            continue
+        tree = ast.parse(path.read_text())
+        top = _top_level_imports(tree)
+        for node in ast.walk(tree):
+            if isinstance(node, (ast.Import, ast.ImportFrom)) and id(node) not in top:
+                targets = ([a.name for a in node.names] if isinstance(node, ast.Import)
+                           else _resolve(name, path, node))
+                for target in targets:
+                    if _ours(target) and not any(name == a and target.startswith(b)
+                                                 for a, b in LAZY_OK):
+                        bad.append(f"{_where(name, node.lineno)} imports {target} inside a "
+                                   "function")
+    assert not bad, "\n".join(bad)
+
+
+@pytest.mark.parametrize("package", PACKAGES)
+def test_no_assert_in_library_code(package):
+    """``python -O`` drops asserts: library code raises typed errors instead."""
+    bad = [f"{_where(name, node.lineno)}" for name, path in MODULES.items()
+           if name.split(".")[0] == package
+           for node in ast.walk(ast.parse(path.read_text())) if isinstance(node, ast.Assert)]
+    assert not bad, "assert in library code: " + ", ".join(bad)

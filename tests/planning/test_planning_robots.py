@@ -1,6 +1,6 @@
 """Three robots: the paper's five classes, and classes proven distinct by braids.
 
-Braids (planning.braids over fpgroups.braids: Artin's faithful action of B_3 on F_3) decide
+Braids (planning.braid_check over fpgroups.braids: Artin's faithful action of B_3 on F_3) decide
 homotopy from the motions alone, independently of the surfaces, the words and the
 Knuth-Bendix certificate that the search relies on.
 """
