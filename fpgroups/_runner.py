@@ -249,7 +249,5 @@ def budget_exceeded(message: str, partial: object, budget: str) -> BudgetExceede
     >>> err.partial, err.budget, str(err)
     ([1, 2], 'max_seconds=1', 'out of time (max_seconds=1)')
     """
-    err = BudgetExceededError(message)
-    err.partial = partial
-    err.budget = budget
+    err = BudgetExceededError(message, partial, budget)
     return err

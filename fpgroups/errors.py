@@ -177,7 +177,23 @@ class NotProvenError(SolverError):
 
 
 class BudgetExceededError(SolverError):
-    """A procedure ran out of its time, rule or length budget."""
+    """A procedure ran out of its time, rule or length budget (``on_budget="raise"``).
+
+    Attributes
+    ----------
+    partial : object
+        What the procedure had when it stopped: the result ``on_budget="return"`` gives.
+    budget : str
+        Which bound ran out, e.g. ``'max_seconds=0.5'``.
+    """
+
+    def __init__(self, message: str, partial: object = None, budget: str = ""):
+        super().__init__(message)
+        self.partial = partial
+        self.budget = budget
+
+    def __reduce__(self):
+        return (type(self), (str(self), self.partial, self.budget))
 
 
 class MissingExtraError(FPGroupsError, ImportError):

@@ -98,3 +98,15 @@ def test_cli_reads_a_missing_file_as_a_typed_error():
     from fpgroups.cli import load_presentation
     with pytest.raises(fg.UnreadableInputError, match="cannot read"):
         load_presentation("@/no/such/file.txt")
+
+
+def test_budget_exceeded_error_carries_the_partial_result_and_pickles():
+    import pickle
+    P = fg.examples.get("B4").presentation
+    with pytest.raises(fg.BudgetExceededError) as info:
+        fg.knuth_bendix(P, max_seconds=0.05, on_budget="raise")
+    err = info.value
+    assert isinstance(err.partial, fg.RewritingSystem) and not err.partial.confluent
+    assert "max_seconds" in err.budget
+    back = pickle.loads(pickle.dumps(fg.BudgetExceededError("out", partial=[1], budget="b")))
+    assert (str(back), back.partial, back.budget) == ("out", [1], "b")
