@@ -22,9 +22,10 @@ import argparse
 import json
 import pickle
 import time
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from functools import partial
-from typing import Any, Callable, Optional, Sequence, Union
+from typing import Any
 
 import numpy as np
 
@@ -58,11 +59,11 @@ class Query:
     start: Any
     goal: Any
     k: int = 5
-    scenario: Union[str, Callable[[], Any]] = "planar"
+    scenario: str | Callable[[], Any] = "planar"
 
 
 def plan_many(queries: Sequence[Query], *, executor: Any = None,
-              processes: Optional[int] = None, progress: Optional[bool] = None,
+              processes: int | None = None, progress: bool | None = None,
               **options) -> list:
     """Answer every query; the k cheapest classes of each, in input order.
 
@@ -119,7 +120,7 @@ def random_queries(scenario: str, n: int, k: int = 5, seed: int = 0) -> list[Que
     return [Query(a, b, k, scenario) for a, b in pts]
 
 
-def warm(scenario: Union[str, Callable[[], Any]]) -> None:
+def warm(scenario: str | Callable[[], Any]) -> None:
     """Build a map (graph, arc labels, solver) in this process's cache, ahead of queries.
 
     With Dask, ``client.run(warm, "planar")`` builds it once on every worker.

@@ -27,8 +27,6 @@ True
 
 from __future__ import annotations
 
-from typing import Optional
-
 import numpy as np
 
 from fpgroups import Word
@@ -120,7 +118,7 @@ class ClassTable:
         self._by_nf[nf] = new_id
         return new_id
 
-    def proven_distinct(self, i: int, j: int) -> Optional[bool]:
+    def proven_distinct(self, i: int, j: int) -> bool | None:
         """True when ids ``i`` and ``j`` are proven to be different elements; None when
         the solver could not decide (only in 'unproven' mode); False when ``i == j``."""
         if i == j:

@@ -23,7 +23,7 @@ from __future__ import annotations
 import argparse
 import json
 import time
-from typing import Optional, Sequence
+from collections.abc import Sequence
 
 from fpgroups._progress import progress_bar
 from fpgroups.cli import run_command
@@ -65,7 +65,7 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def main(argv: Optional[Sequence[str]] = None) -> int:
+def main(argv: Sequence[str] | None = None) -> int:
     """Entry point; returns the exit status (2 on a bad request)."""
     args = build_parser().parse_args(argv)
     run = run_batch_command if args.command == "batch" else _demo

@@ -21,8 +21,8 @@ Examples
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Callable, Optional, Sequence
 
 import numpy as np
 
@@ -79,8 +79,8 @@ class Graph:
     indptr: np.ndarray
     indices: np.ndarray
     weights: np.ndarray
-    metric: Optional[str] = "euclidean"
-    symmetric: Optional[bool] = None
+    metric: str | None = "euclidean"
+    symmetric: bool | None = None
 
     def __post_init__(self):
         pos = np.asarray(self.positions, dtype=float)
@@ -185,7 +185,7 @@ class Graph:
                                     f"{p.tolist()}", point)
         return int(np.argmin(((self.positions - p) ** 2).sum(1)))
 
-    def heuristic(self, goal: int, kind: Optional[str]) -> Callable[[np.ndarray], np.ndarray]:
+    def heuristic(self, goal: int, kind: str | None) -> Callable[[np.ndarray], np.ndarray]:
         """Distance to ``goal`` in the metric ``kind`` as a function of vertex arrays."""
         if kind is None:
             return lambda v: np.zeros(len(v))
@@ -195,8 +195,8 @@ class Graph:
 
     # -- conversions ---------------------------------------------------------------
     @classmethod
-    def from_arcs(cls, positions, tails, heads, weights, metric: Optional[str] = "euclidean",
-                  symmetric: Optional[bool] = None) -> "Graph":
+    def from_arcs(cls, positions, tails, heads, weights, metric: str | None = "euclidean",
+                  symmetric: bool | None = None) -> Graph:
         """Build a graph from arc arrays (sorted by tail, then head; duplicates keep the
         cheapest arc).
 
@@ -224,8 +224,8 @@ class Graph:
         return cls(positions, indptr, heads, weights, metric, symmetric)
 
     @classmethod
-    def from_networkx(cls, G, pos: str = "pos", weight: Optional[str] = "weight",
-                      metric: Optional[str] = "euclidean") -> "Graph":
+    def from_networkx(cls, G, pos: str = "pos", weight: str | None = "weight",
+                      metric: str | None = "euclidean") -> Graph:
         """Convert a networkx graph whose nodes carry positions.
 
         Nodes are numbered in ``G.nodes`` order (``graph.nodes_of`` is not kept: use

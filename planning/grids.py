@@ -18,7 +18,8 @@ Examples
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Callable, Optional, Sequence, Union
+from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -30,7 +31,7 @@ if TYPE_CHECKING:
 
 __all__ = ["grid_graph", "OFFSETS"]
 
-FreeTest = Union[np.ndarray, Callable[[np.ndarray], np.ndarray], None]
+FreeTest = np.ndarray | Callable[[np.ndarray], np.ndarray] | None
 
 _SQ3 = np.sqrt(3.0) / 2.0
 
@@ -48,9 +49,9 @@ OFFSETS = {4: _offsets(2, False), 8: _offsets(2, True), 6: _offsets(3, False),
            26: _offsets(3, True)}
 
 
-def grid_graph(shape: Sequence[int], *, connectivity: Union[int, str, None] = None,
-               origin: Union[float, Sequence[float]] = 0.0, spacing: float = 1.0,
-               free: FreeTest = None, space: Optional[Space] = None) -> Graph:
+def grid_graph(shape: Sequence[int], *, connectivity: int | str | None = None,
+               origin: float | Sequence[float] = 0.0, spacing: float = 1.0,
+               free: FreeTest = None, space: Space | None = None) -> Graph:
     """A regular grid over a box, minus the vertices and edges that are not free.
 
     Parameters

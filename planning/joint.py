@@ -28,8 +28,8 @@ Examples
 from __future__ import annotations
 
 import itertools
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable, Optional
 
 import numpy as np
 
@@ -115,7 +115,7 @@ class JointGraph:
         return self._combos.shape[0]
 
     @property
-    def metric(self) -> Optional[str]:
+    def metric(self) -> str | None:
         """The base graph's metric (sums of per-robot distances are admissible)."""
         return self.base.metric
 
@@ -252,7 +252,7 @@ class JointGraph:
         ends = self._nbr[r, self._combos[combo]]
         return self.base.positions[r], self.base.positions[ends]
 
-    def heuristic(self, goal: int, kind: Optional[str]) -> Callable[[np.ndarray], np.ndarray]:
+    def heuristic(self, goal: int, kind: str | None) -> Callable[[np.ndarray], np.ndarray]:
         """Sum over robots of the base ``kind`` distance to the robot's goal vertex."""
         goals = self.decode([goal])[0]
         per = [self.base.heuristic(int(g), kind) for g in goals]

@@ -32,7 +32,7 @@ from __future__ import annotations
 
 import heapq
 import time
-from typing import Callable, Iterator, Optional
+from collections.abc import Callable, Iterator
 
 import numpy as np
 
@@ -83,7 +83,7 @@ class _StateTable:
             grown[:self.page_base.shape[0]] = self.page_base
             self.page_base = grown
 
-    def slots(self, c: np.ndarray, v: np.ndarray, n_classes: Optional[int] = None) -> np.ndarray:
+    def slots(self, c: np.ndarray, v: np.ndarray, n_classes: int | None = None) -> np.ndarray:
         """Slots of the states ``(c, v)`` (allocating pages on first touch); pass
         ``n_classes`` (an upper bound on ``c``) to save a pass over ``c``."""
         if not c.size:
@@ -136,8 +136,8 @@ class LiftedSearch:
 
     def __init__(self, lgraph, start: int, goal: int, classes, heuristic: Callable,
                  *, skip_identity: bool = False, max_cost: float = np.inf,
-                 max_classes_per_vertex: Optional[int] = None, delta: float = 1.0,
-                 progress: Optional[Callable[[dict], None]] = None):
+                 max_classes_per_vertex: int | None = None, delta: float = 1.0,
+                 progress: Callable[[dict], None] | None = None):
         self.lg, self.start, self.goal, self.classes = lgraph, int(start), int(goal), classes
         self.h, self.skip_identity, self.max_cost = heuristic, skip_identity, float(max_cost)
         self.cap, self.delta, self.progress = max_classes_per_vertex, float(delta), progress

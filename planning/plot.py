@@ -22,7 +22,8 @@ True
 from __future__ import annotations
 
 import time
-from typing import TYPE_CHECKING, Optional, Sequence
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -45,8 +46,8 @@ def _plt():
     return plt
 
 
-def plot_paths(space: Space, paths: Sequence, *, ax=None, title: Optional[str] = None,
-               graph=None, start=None, goal=None, shortened: Optional[Sequence] = None):
+def plot_paths(space: Space, paths: Sequence, *, ax=None, title: str | None = None,
+               graph=None, start=None, goal=None, shortened: Sequence | None = None):
     """Draw the space's obstacles and the paths (2-D or 3-D, chosen from the points).
 
     Parameters
@@ -150,7 +151,7 @@ def _draw_space_3d(ax, space) -> None:
         ax.text(*c, f"u{i + 1}", color="tab:red")
 
 
-def plot_robots(paths: Sequence, *, snapshots: int = 5, grid: Optional[tuple] = None,
+def plot_robots(paths: Sequence, *, snapshots: int = 5, grid: tuple | None = None,
                 presentation=None):
     """Figure 6: one row per class, ``snapshots`` panels per row showing each robot's
     trace up to that time (circles: robots now; squares: their goals).
@@ -195,8 +196,8 @@ def save(fig, path: str) -> str:
     return path
 
 
-def plot_knot_scene(space, paths: Sequence, *, shortened: Optional[Sequence] = None,
-                    title: Optional[str] = None, view=(28, -62)):
+def plot_knot_scene(space, paths: Sequence, *, shortened: Sequence | None = None,
+                    title: str | None = None, view=(28, -62)):
     """3-D figure of a link or spatial-graph complement: the obstacle as a shaded tube of
     the space's radius, the graph paths (thin) and their shortened versions (thick).
 
@@ -242,7 +243,7 @@ def plot_knot_scene(space, paths: Sequence, *, shortened: Optional[Sequence] = N
     return fig
 
 
-def save_knot_figure(scenario, path: str, *, k: Optional[int] = None,
+def save_knot_figure(scenario, path: str, *, k: int | None = None,
                      shorten_paths: bool = True) -> str:
     """Run a knot scenario (``planning.scenarios.trefoil()`` ...) and save its 3-D figure.
 

@@ -21,7 +21,7 @@ Examples
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, Optional
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -65,9 +65,9 @@ class Scenario:
     start: np.ndarray
     goal: np.ndarray
     k: int
-    solver: Optional[fg.Solver] = field(default=None, repr=False)
+    solver: fg.Solver | None = field(default=None, repr=False)
 
-    def run(self, k: Optional[int] = None, **options):
+    def run(self, k: int | None = None, **options):
         """The scenario's optimal paths in distinct classes (see homotopy_classes)."""
         options.setdefault("solver", self.solver)
         return homotopy_classes(self.graph, self.start, self.goal, self.space,

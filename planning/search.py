@@ -36,8 +36,9 @@ from __future__ import annotations
 import itertools
 import sys
 import warnings
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Callable, Iterator, Optional, Union
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -95,7 +96,7 @@ class HomotopyPath:
     word: Word
     normal_form: Word
     class_id: int
-    distinct: Optional[bool]
+    distinct: bool | None
     presentation: Presentation = field(repr=False)
     method: str = ""
 
@@ -147,13 +148,13 @@ def homotopy_classes(graph, start, goal, space: Space, k: int = 5,
                                  int(k)))
 
 
-def iter_homotopy_classes(graph, start, goal, space: Space, *, solver: Optional[fg.Solver] = None,
-                          heuristic: Union[str, Callable, None] = "auto",
+def iter_homotopy_classes(graph, start, goal, space: Space, *, solver: fg.Solver | None = None,
+                          heuristic: str | Callable | None = "auto",
                           target=None, max_cost: float = np.inf,
-                          max_classes_per_vertex: Optional[int] = None,
-                          bucket_width: Optional[float] = None,
-                          progress: Union[bool, Callable[[dict], None], None] = None,
-                          lgraph: Optional[LabelledGraph] = None) -> Iterator[HomotopyPath]:
+                          max_classes_per_vertex: int | None = None,
+                          bucket_width: float | None = None,
+                          progress: bool | Callable[[dict], None] | None = None,
+                          lgraph: LabelledGraph | None = None) -> Iterator[HomotopyPath]:
     """Yield optimal paths in distinct classes, cheapest first, lazily.
 
     Parameters

@@ -30,7 +30,7 @@ Examples
 from __future__ import annotations
 
 import dataclasses
-from typing import TYPE_CHECKING, Optional
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -55,7 +55,7 @@ def polyline_length(points: np.ndarray) -> float:
     return float(np.linalg.norm(np.diff(p, axis=0), axis=-1).sum())
 
 
-def shorten(path, space: Space, *, solver: Optional[fg.Solver] = None, rounds: int = 4,
+def shorten(path, space: Space, *, solver: fg.Solver | None = None, rounds: int = 4,
             densify: int = 3):
     """Shorten a path within its homotopy class (end points fixed).
 
