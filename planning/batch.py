@@ -176,7 +176,7 @@ def run_batch_command(args) -> int:
         t2 = time.perf_counter()
     rows = [{"start": np.asarray(q.start).tolist(), "goal": np.asarray(q.goal).tolist(),
              "costs": [p.cost for p in r], "words": [p.format() for p in r]}
-            for q, r in zip(queries, results)]
+            for q, r in zip(queries, results, strict=True)]
     if args.json:
         print(json.dumps({"scenario": args.scenario, "setup_seconds": t1 - t0,
                           "query_seconds": t2 - t1, "queries": rows}))

@@ -272,7 +272,7 @@ class Graph:
         for v, p in enumerate(self.positions):
             D.add_node(v, pos=tuple(p.tolist()))
         D.add_weighted_edges_from(zip(self.tails().tolist(), self.indices.tolist(),
-                                      self.weights.tolist()))
+                                      self.weights.tolist(), strict=True))
         return D
 
     def to_scipy(self):

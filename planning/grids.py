@@ -145,8 +145,9 @@ def _offset_grid(shape, connectivity, spacing, pos, ok, space, metric) -> Graph:
     Mg = M.reshape(tuple(shape) + (K,))
     okg = ok.reshape(shape)
     for k in range(K // 2):
-        tail_sl = tuple(slice(max(0, -o), s - max(0, o)) for o, s in zip(offs[k], shape))
-        head_sl = tuple(slice(max(0, o), s - max(0, -o)) for o, s in zip(offs[k], shape))
+        axes = list(zip(offs[k], shape, strict=True))
+        tail_sl = tuple(slice(max(0, -o), s - max(0, o)) for o, s in axes)
+        head_sl = tuple(slice(max(0, o), s - max(0, -o)) for o, s in axes)
         Mg[tail_sl + (k,)] = okg[tail_sl] & okg[head_sl]
     indexed = getattr(space, "free_segments_indexed", None)
     if indexed is not None:   # one call for all edges: the space screens once per point
