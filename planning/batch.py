@@ -129,7 +129,7 @@ def warm(scenario: str | Callable[[], Any]) -> None:
 
 
 def add_batch_parser(sub) -> None:
-    """The ``hplan batch`` subcommand (used by :mod:`planning.cli`)."""
+    """Add the ``hplan batch`` subcommand (used by :mod:`planning.cli`)."""
     p = sub.add_parser(
         "batch", help="answer many random start/goal queries on one map, in parallel",
         description="Answer many seeded random start/goal queries on one scenario's map "

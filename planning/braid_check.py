@@ -47,7 +47,7 @@ _DIRECTIONS = np.array([[0.7071, 0.3162], [0.1961, 0.9806], [-0.5547, 0.8320],
 
 
 def loop_braid(a, b, attempts: int = 8) -> list[int]:
-    """The braid word of motion ``a`` followed by motion ``b`` reversed.
+    """Return the braid word of motion ``a`` followed by motion ``b`` reversed.
 
     Parameters
     ----------
@@ -88,13 +88,14 @@ def loop_braid(a, b, attempts: int = 8) -> list[int]:
 
 
 def same_class_by_braids(a, b) -> bool:
-    """True iff motions ``a`` and ``b`` (same ends) are homotopic, decided by braids."""
+    """Decide by braids whether motions ``a`` and ``b`` (same ends) are homotopic."""
     return braid_is_trivial(loop_braid(a, b), np.asarray(a).shape[1])
 
 
 def braid_distinct_pairs(motions: Sequence) -> list[tuple[int, int]]:
-    """Pairs ``(j, i)``, j < i, of motions that braids prove homotopic (empty when all
-    are pairwise distinct).
+    """Return the pairs ``(j, i)``, j < i, of motions that braids prove homotopic.
+
+    The list is empty when all motions are pairwise distinct.
 
     Examples
     --------

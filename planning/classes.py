@@ -36,9 +36,11 @@ __all__ = ["ClassTable", "abelian_key_matrix"]
 
 
 def abelian_key_matrix(presentation) -> np.ndarray:
-    """Integer rows ``K`` with ``K @ e(r) = 0`` for every relator ``r`` (``e`` = exponent
-    sums): ``K @ e(w)`` is then an invariant of the element of ``w`` (the image in the
-    torsion-free part of the abelianization, up to a change of basis).
+    """Return integer rows ``K`` with ``K @ e(r) = 0`` for every relator ``r``.
+
+    Here ``e`` is the vector of exponent sums. ``K @ e(w)`` is then an invariant of the
+    element of ``w`` (the image in the torsion-free part of the abelianization, up to a
+    change of basis).
 
     Examples
     --------
@@ -93,7 +95,7 @@ class ClassTable:
         return len(self.normal_forms)
 
     def intern(self, word: Word) -> int:
-        """The id of the element of ``word`` (a new id if no known element equals it)."""
+        """Return the id of the element of ``word`` (a new id if no known element equals it)."""
         nf = self.solver.normal_form(word)
         known = self._by_nf.get(nf)
         if known is not None:
@@ -119,8 +121,11 @@ class ClassTable:
         return new_id
 
     def proven_distinct(self, i: int, j: int) -> bool | None:
-        """True when ids ``i`` and ``j`` are proven to be different elements; None when
-        the solver could not decide (only in 'unproven' mode); False when ``i == j``."""
+        """Tell whether ids ``i`` and ``j`` are proven to be different elements.
+
+        True when they are; None when the solver could not decide (only in 'unproven'
+        mode); False when ``i == j``.
+        """
         if i == j:
             return False
         return None if (min(i, j), max(i, j)) in self._unproven else True
@@ -140,6 +145,9 @@ class ClassTable:
         return out[inv.reshape(-1)]
 
     def sort_key(self, c: int) -> tuple:
-        """Deterministic tie-break between equal-cost classes: shortlex of the normal
-        form (shorter first, then lexicographic on the letters as signed integers)."""
+        """Return the deterministic tie-break key between equal-cost classes.
+
+        It is the shortlex order of the normal form (shorter first, then lexicographic
+        on the letters as signed integers).
+        """
         return self.normal_forms[c].shortlex_key()

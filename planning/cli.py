@@ -37,7 +37,7 @@ __all__ = ["main", "build_parser"]
 
 
 def build_parser() -> argparse.ArgumentParser:
-    """The ``hplan`` / ``python -m planning`` argument parser."""
+    """Build the ``hplan`` / ``python -m planning`` argument parser."""
     parser = argparse.ArgumentParser(
         prog="hplan", description="Optimal paths in distinct homotopy classes "
         "(Bhattacharya & Ghrist): the paper's experiments.",

@@ -56,8 +56,11 @@ class PlanningError(FPGroupsError, ValueError):
 
 
 class InvalidGraphError(PlanningError):
-    """A graph cannot be built: inconsistent CSR arrays, positions, metric, grid shape,
-    connectivity, free mask or free test, or a joint graph too large or too small."""
+    """A graph cannot be built.
+
+    Causes: inconsistent CSR arrays, positions, metric, grid shape, connectivity, free
+    mask or free test, or a joint graph too large or too small.
+    """
 
 
 class NotAGraphError(InvalidGraphError, TypeError):
@@ -65,26 +68,39 @@ class NotAGraphError(InvalidGraphError, TypeError):
 
 
 class InvalidQueryError(PlanningError):
-    """A request's options are bad: ``k`` or a count that is not positive, an unknown
-    heuristic or scenario, a solver for another presentation, a missing arc, a point
-    of the wrong dimension."""
+    """A request's options are bad.
+
+    Causes: ``k`` or a count that is not positive, an unknown heuristic or scenario, a
+    solver for another presentation, a missing arc, a point of the wrong dimension.
+    """
 
 
 class NotAFreeVertexError(InvalidQueryError):
-    """A start or goal is not a free vertex of the graph: out of range, inside an
-    obstacle, far from every vertex, or two robots on one vertex."""
+    """A start or goal is not a free vertex of the graph.
+
+    Causes: out of range, inside an obstacle, far from every vertex, or two robots on
+    one vertex.
+    """
 
 
 class InvalidPathError(PlanningError):
-    """A path or robot motion given as input is malformed: bad shape, no point, ends
-    that differ, robots that collide, more robots than supported."""
+    """A path or robot motion given as input is malformed.
+
+    Causes: bad shape, no point, ends that differ, robots that collide, more robots
+    than supported.
+    """
 
 
 class InvalidSpaceError(PlanningError):
-    """A space answered outside its contract: letters out of range or segment offsets
-    of the wrong length from ``segment_words``."""
+    """A space answered outside its contract.
+
+    Causes: letters out of range or segment offsets of the wrong length from
+    ``segment_words``.
+    """
 
 
 class UnreachableError(PlanningError):
-    """The goal cannot be reached from the start (within ``max_cost``, in the class
-    asked for)."""
+    """The goal cannot be reached from the start.
+
+    That is, within ``max_cost`` and in the class asked for.
+    """

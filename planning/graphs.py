@@ -178,7 +178,7 @@ class Graph:
         return self.positions[np.asarray(nodes, dtype=np.int64)]
 
     def nearest(self, point) -> int:
-        """The vertex nearest to ``point`` (lowest index among equally near ones)."""
+        """Return the vertex nearest to ``point`` (lowest index among equally near ones)."""
         p = np.asarray(point, dtype=float).reshape(-1)
         if p.shape != (self.dim,):
             raise InvalidQueryError(f"a point of this graph has {self.dim} coordinates, got "
@@ -197,8 +197,9 @@ class Graph:
     @classmethod
     def from_arcs(cls, positions, tails, heads, weights, metric: str | None = "euclidean",
                   symmetric: bool | None = None) -> Graph:
-        """Build a graph from arc arrays (sorted by tail, then head; duplicates keep the
-        cheapest arc).
+        """Build a graph from arc arrays.
+
+        The arcs are sorted by tail, then head; duplicates keep the cheapest arc.
 
         Examples
         --------
@@ -265,7 +266,7 @@ class Graph:
         return cls.from_arcs(positions, tails, heads, weights, metric)
 
     def to_networkx(self):
-        """A ``networkx.DiGraph`` with ``pos`` and ``weight`` attributes."""
+        """Return a ``networkx.DiGraph`` with ``pos`` and ``weight`` attributes."""
         # a base dependency, imported here because it takes longer than all of planning
         import networkx as nx
         D = nx.DiGraph()
@@ -276,7 +277,7 @@ class Graph:
         return D
 
     def to_scipy(self):
-        """The weighted adjacency as a ``scipy.sparse.csr_matrix`` (needs scipy).
+        """Return the weighted adjacency as a ``scipy.sparse.csr_matrix`` (needs scipy).
 
         Raises
         ------

@@ -52,7 +52,7 @@ OFFSETS = {4: _offsets(2, False), 8: _offsets(2, True), 6: _offsets(3, False),
 def grid_graph(shape: Sequence[int], *, connectivity: int | str | None = None,
                origin: float | Sequence[float] = 0.0, spacing: float = 1.0,
                free: FreeTest = None, space: Space | None = None) -> Graph:
-    """A regular grid over a box, minus the vertices and edges that are not free.
+    """Build a regular grid over a box, minus the vertices and edges that are not free.
 
     Parameters
     ----------

@@ -141,7 +141,7 @@ class JointGraph:
         return out
 
     def decode(self, ids) -> np.ndarray:
-        """Base vertex tuples (m, N) of joint ids."""
+        """Decode joint ids into base vertex tuples (m, N)."""
         rest = np.asarray(ids, dtype=np.int64).reshape(-1)
         n = self.base.n_vertices
         out = np.empty((rest.shape[0], self.n_robots), np.int64)
@@ -150,7 +150,7 @@ class JointGraph:
         return out
 
     def is_free(self, ids) -> np.ndarray:
-        """True where no two robots share a base vertex."""
+        """Return True where no two robots share a base vertex."""
         r = np.sort(self.decode(ids), axis=1)
         return np.all(r[:, 1:] != r[:, :-1], axis=1)
 
@@ -225,7 +225,7 @@ class JointGraph:
         return src, self._encode(ends), weights, combo, starts, ends
 
     def _meet(self, starts: np.ndarray, ends: np.ndarray) -> np.ndarray:
-        """True where two robots moving straight at constant speed ever coincide.
+        """Return True where two robots moving straight at constant speed ever coincide.
 
         Same end vertex and swaps along one edge are tested directly; any other meeting
         (edges crossing inside, an edge through a vertex where a robot stays) is looked
@@ -266,8 +266,11 @@ class JointGraph:
         return h
 
     def to_graph(self, chunk: int = 8192) -> Graph:
-        """Materialize the joint graph as a :class:`Graph` (positions flattened to
-        ``(n ** N, N * d)``; configurations with a shared vertex have no arcs)."""
+        """Materialize the joint graph as a :class:`Graph`.
+
+        Positions are flattened to ``(n ** N, N * d)``; configurations with a shared
+        vertex have no arcs.
+        """
         ids = np.arange(self.n_vertices, dtype=np.int64)
         ids = ids[self.is_free(ids)]
         tails, heads, weights = [], [], []
@@ -281,9 +284,12 @@ class JointGraph:
 
 
 def _conflicting_moves(base: Graph, chunk: int = 2048) -> np.ndarray:
-    """Sorted keys ``((a * n + b) * n + c) * n + d`` of pairs of moves ``a -> b`` and
-    ``c -> d`` (arcs or stays ``a -> a``, ``a != c``, ``b != d``, not a swap) along which
-    two robots moving at once meet: edges crossing, or an edge through a vertex."""
+    """Return the sorted keys of the pairs of moves along which two robots meet.
+
+    A pair of moves ``a -> b`` and ``c -> d`` (arcs or stays ``a -> a``, ``a != c``,
+    ``b != d``, not a swap) has key ``((a * n + b) * n + c) * n + d``; two robots moving
+    at once along them meet when the edges cross or an edge runs through a vertex.
+    """
     n = base.n_vertices
     tails = np.r_[base.tails(), np.arange(n)]
     heads = np.r_[base.indices, np.arange(n)]
@@ -313,7 +319,7 @@ def _conflicting_moves(base: Graph, chunk: int = 2048) -> np.ndarray:
 
 
 def joint_grid_graph(base: Graph, n_robots: int, stay: bool = True) -> JointGraph:
-    """The joint graph of ``n_robots`` robots on ``base`` (see :class:`JointGraph`).
+    """Build the joint graph of ``n_robots`` robots on ``base`` (see :class:`JointGraph`).
 
     Examples
     --------

@@ -84,8 +84,10 @@ class _StateTable:
             self.page_base = grown
 
     def slots(self, c: np.ndarray, v: np.ndarray, n_classes: int | None = None) -> np.ndarray:
-        """Slots of the states ``(c, v)`` (allocating pages on first touch); pass
-        ``n_classes`` (an upper bound on ``c``) to save a pass over ``c``."""
+        """Return the slots of the states ``(c, v)``, allocating pages on first touch.
+
+        Pass ``n_classes`` (an upper bound on ``c``) to save a pass over ``c``.
+        """
         if not c.size:
             return np.zeros(0, np.int64)
         self.reserve(int(c.max()) + 1 if n_classes is None else n_classes)
@@ -154,6 +156,7 @@ class LiftedSearch:
         return nodes[::-1]
 
     def cost(self, c: int) -> float:
+        """Return the cost of class ``c`` at the goal (inf if not reached yet)."""
         s = self.table.slot(c, self.goal)
         return np.inf if s < 0 else float(self.table.dist[s])
 
@@ -291,7 +294,7 @@ class LiftedSearch:
         return fc[keep], fv[keep], fg[keep]
 
     def _emit(self, at_goal: set, limit: float):
-        """Final goal classes below ``limit``, in cost-then-shortlex order."""
+        """Yield the final goal classes below ``limit``, in cost-then-shortlex order."""
         if not at_goal:
             return
         items = sorted((self.cost(c), c) for c in at_goal)

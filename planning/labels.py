@@ -174,9 +174,11 @@ class LabelledGraph:
         return self.labels.intern_csr(offsets, letters)
 
     def _edge_ids(self, g: Graph, tails: np.ndarray, heads: np.ndarray) -> np.ndarray:
-        """Label ids of the segments ``tails -> heads`` between vertices of ``g``; a space
-        with ``segment_words_indexed(points, tails, heads)`` (same result as
-        ``segment_words`` on the gathered end points) gets the indices."""
+        """Return the label ids of the segments ``tails -> heads`` between vertices of ``g``.
+
+        A space with ``segment_words_indexed(points, tails, heads)`` (same result as
+        ``segment_words`` on the gathered end points) gets the indices.
+        """
         indexed = getattr(self.space, "segment_words_indexed", None)
         if indexed is None:
             return self._segment_ids(g.positions[tails], g.positions[heads])

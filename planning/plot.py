@@ -153,8 +153,10 @@ def _draw_space_3d(ax, space) -> None:
 
 def plot_robots(paths: Sequence, *, snapshots: int = 5, grid: tuple | None = None,
                 presentation=None):
-    """Figure 6: one row per class, ``snapshots`` panels per row showing each robot's
-    trace up to that time (circles: robots now; squares: their goals).
+    """Plot Figure 6: one row per class, ``snapshots`` panels per row.
+
+    Each panel shows each robot's trace up to that time (circles: robots now; squares:
+    their goals).
 
     Returns
     -------
@@ -198,8 +200,10 @@ def save(fig, path: str) -> str:
 
 def plot_knot_scene(space, paths: Sequence, *, shortened: Sequence | None = None,
                     title: str | None = None, view=(28, -62)):
-    """3-D figure of a link or spatial-graph complement: the obstacle as a shaded tube of
-    the space's radius, the graph paths (thin) and their shortened versions (thick).
+    """Plot a 3-D figure of a link or spatial-graph complement.
+
+    It shows the obstacle as a shaded tube of the space's radius, the graph paths (thin)
+    and their shortened versions (thick).
 
     Parameters
     ----------

@@ -68,7 +68,7 @@ class Scenario:
     solver: fg.Solver | None = field(default=None, repr=False)
 
     def run(self, k: int | None = None, **options):
-        """The scenario's optimal paths in distinct classes (see homotopy_classes)."""
+        """Return the scenario's optimal paths in distinct classes (see homotopy_classes)."""
         options.setdefault("solver", self.solver)
         return homotopy_classes(self.graph, self.start, self.goal, self.space,
                                 k=k or self.k, **options)
@@ -184,8 +184,10 @@ SCENARIOS = {"planar": planar, "planar-loops": lambda: planar(loops=True), "tori
 
 
 def get(name: str) -> Scenario:
-    """A scenario by name (a key of :data:`SCENARIOS`: ``planar``, ``planar-loops``,
-    ``tori``, ``robots3``, ``trefoil``, ``hopf``, ``torus-knot``).
+    """Return a scenario by name.
+
+    The name is a key of :data:`SCENARIOS`: ``planar``, ``planar-loops``, ``tori``,
+    ``robots3``, ``trefoil``, ``hopf``, ``torus-knot``.
 
     Raises
     ------

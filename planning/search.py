@@ -101,7 +101,7 @@ class HomotopyPath:
     method: str = ""
 
     def format(self, which: str = "word") -> str:
-        """The word (or ``'normal_form'``) written with generator names."""
+        """Return the word (or ``'normal_form'``) written with generator names."""
         return self.presentation.format(self.word if which == "word" else self.normal_form)
 
     def __len__(self) -> int:
@@ -110,7 +110,7 @@ class HomotopyPath:
 
 def homotopy_classes(graph, start, goal, space: Space, k: int = 5,
                      **options) -> list[HomotopyPath]:
-    """The ``k`` cheapest paths in pairwise distinct homotopy classes, cheapest first.
+    """Return the ``k`` cheapest paths in pairwise distinct homotopy classes, cheapest first.
 
     Parameters
     ----------
@@ -228,7 +228,7 @@ def iter_homotopy_classes(graph, start, goal, space: Space, *, solver: fg.Solver
 
 def shortest_path_in_class(graph, start, goal, space: Space, word,
                            **options) -> HomotopyPath:
-    """The cheapest path from ``start`` to ``goal`` in the class of ``word``.
+    """Return the cheapest path from ``start`` to ``goal`` in the class of ``word``.
 
     Raises
     ------
@@ -242,8 +242,10 @@ def shortest_path_in_class(graph, start, goal, space: Space, word,
 
 def shortest_loops(graph, base, space: Space, k: int = 5,
                    **options) -> list[HomotopyPath]:
-    """The ``k`` cheapest non-trivial loops at ``base`` in distinct classes (a class
-    and its inverse are different classes: each loop is also found reversed)."""
+    """Return the ``k`` cheapest non-trivial loops at ``base`` in distinct classes.
+
+    A class and its inverse are different classes: each loop is also found reversed.
+    """
     return homotopy_classes(graph, base, base, space, k, **options)
 
 

@@ -92,7 +92,7 @@ def validate_path(graph, space, path, start, goal, *, rtol: float = 1e-9) -> flo
 
 
 def _arc_weight(graph, u, v, k: int) -> float:
-    """The weight of arc ``u -> v`` (the path's k-th), or AssertionError if there is none."""
+    """Return the weight of arc ``u -> v`` (the path's k-th); raise AssertionError if none."""
     if hasattr(graph, "arc"):
         try:
             return float(graph.weights[graph.arc(u, v)])
