@@ -21,8 +21,8 @@ Examples
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Callable, Optional, Sequence
 
 import numpy as np
 
@@ -79,8 +79,8 @@ class Graph:
     indptr: np.ndarray
     indices: np.ndarray
     weights: np.ndarray
-    metric: Optional[str] = "euclidean"
-    symmetric: Optional[bool] = None
+    metric: str | None = "euclidean"
+    symmetric: bool | None = None
 
     def __post_init__(self):
         pos = np.asarray(self.positions, dtype=float)
@@ -178,14 +178,14 @@ class Graph:
         return self.positions[np.asarray(nodes, dtype=np.int64)]
 
     def nearest(self, point) -> int:
-        """The vertex nearest to ``point`` (lowest index among equally near ones)."""
+        """Return the vertex nearest to ``point`` (lowest index among equally near ones)."""
         p = np.asarray(point, dtype=float).reshape(-1)
         if p.shape != (self.dim,):
             raise InvalidQueryError(f"a point of this graph has {self.dim} coordinates, got "
                                     f"{p.tolist()}", point)
         return int(np.argmin(((self.positions - p) ** 2).sum(1)))
 
-    def heuristic(self, goal: int, kind: Optional[str]) -> Callable[[np.ndarray], np.ndarray]:
+    def heuristic(self, goal: int, kind: str | None) -> Callable[[np.ndarray], np.ndarray]:
         """Distance to ``goal`` in the metric ``kind`` as a function of vertex arrays."""
         if kind is None:
             return lambda v: np.zeros(len(v))
@@ -195,10 +195,11 @@ class Graph:
 
     # -- conversions ---------------------------------------------------------------
     @classmethod
-    def from_arcs(cls, positions, tails, heads, weights, metric: Optional[str] = "euclidean",
-                  symmetric: Optional[bool] = None) -> "Graph":
-        """Build a graph from arc arrays (sorted by tail, then head; duplicates keep the
-        cheapest arc).
+    def from_arcs(cls, positions, tails, heads, weights, metric: str | None = "euclidean",
+                  symmetric: bool | None = None) -> Graph:
+        """Build a graph from arc arrays.
+
+        The arcs are sorted by tail, then head; duplicates keep the cheapest arc.
 
         Examples
         --------
@@ -224,8 +225,8 @@ class Graph:
         return cls(positions, indptr, heads, weights, metric, symmetric)
 
     @classmethod
-    def from_networkx(cls, G, pos: str = "pos", weight: Optional[str] = "weight",
-                      metric: Optional[str] = "euclidean") -> "Graph":
+    def from_networkx(cls, G, pos: str = "pos", weight: str | None = "weight",
+                      metric: str | None = "euclidean") -> Graph:
         """Convert a networkx graph whose nodes carry positions.
 
         Nodes are numbered in ``G.nodes`` order (``graph.nodes_of`` is not kept: use
@@ -265,18 +266,18 @@ class Graph:
         return cls.from_arcs(positions, tails, heads, weights, metric)
 
     def to_networkx(self):
-        """A ``networkx.DiGraph`` with ``pos`` and ``weight`` attributes."""
+        """Return a ``networkx.DiGraph`` with ``pos`` and ``weight`` attributes."""
         # a base dependency, imported here because it takes longer than all of planning
         import networkx as nx
         D = nx.DiGraph()
         for v, p in enumerate(self.positions):
             D.add_node(v, pos=tuple(p.tolist()))
         D.add_weighted_edges_from(zip(self.tails().tolist(), self.indices.tolist(),
-                                      self.weights.tolist()))
+                                      self.weights.tolist(), strict=True))
         return D
 
     def to_scipy(self):
-        """The weighted adjacency as a ``scipy.sparse.csr_matrix`` (needs scipy).
+        """Return the weighted adjacency as a ``scipy.sparse.csr_matrix`` (needs scipy).
 
         Raises
         ------

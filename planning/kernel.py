@@ -32,7 +32,7 @@ from __future__ import annotations
 
 import heapq
 import time
-from typing import Callable, Iterator, Optional
+from collections.abc import Callable, Iterator
 
 import numpy as np
 
@@ -83,9 +83,11 @@ class _StateTable:
             grown[:self.page_base.shape[0]] = self.page_base
             self.page_base = grown
 
-    def slots(self, c: np.ndarray, v: np.ndarray, n_classes: Optional[int] = None) -> np.ndarray:
-        """Slots of the states ``(c, v)`` (allocating pages on first touch); pass
-        ``n_classes`` (an upper bound on ``c``) to save a pass over ``c``."""
+    def slots(self, c: np.ndarray, v: np.ndarray, n_classes: int | None = None) -> np.ndarray:
+        """Return the slots of the states ``(c, v)``, allocating pages on first touch.
+
+        Pass ``n_classes`` (an upper bound on ``c``) to save a pass over ``c``.
+        """
         if not c.size:
             return np.zeros(0, np.int64)
         self.reserve(int(c.max()) + 1 if n_classes is None else n_classes)
@@ -136,8 +138,8 @@ class LiftedSearch:
 
     def __init__(self, lgraph, start: int, goal: int, classes, heuristic: Callable,
                  *, skip_identity: bool = False, max_cost: float = np.inf,
-                 max_classes_per_vertex: Optional[int] = None, delta: float = 1.0,
-                 progress: Optional[Callable[[dict], None]] = None):
+                 max_classes_per_vertex: int | None = None, delta: float = 1.0,
+                 progress: Callable[[dict], None] | None = None):
         self.lg, self.start, self.goal, self.classes = lgraph, int(start), int(goal), classes
         self.h, self.skip_identity, self.max_cost = heuristic, skip_identity, float(max_cost)
         self.cap, self.delta, self.progress = max_classes_per_vertex, float(delta), progress
@@ -154,6 +156,7 @@ class LiftedSearch:
         return nodes[::-1]
 
     def cost(self, c: int) -> float:
+        """Return the cost of class ``c`` at the goal (inf if not reached yet)."""
         s = self.table.slot(c, self.goal)
         return np.inf if s < 0 else float(self.table.dist[s])
 
@@ -291,7 +294,7 @@ class LiftedSearch:
         return fc[keep], fv[keep], fg[keep]
 
     def _emit(self, at_goal: set, limit: float):
-        """Final goal classes below ``limit``, in cost-then-shortlex order."""
+        """Yield the final goal classes below ``limit``, in cost-then-shortlex order."""
         if not at_goal:
             return
         items = sorted((self.cost(c), c) for c in at_goal)

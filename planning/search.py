@@ -36,8 +36,9 @@ from __future__ import annotations
 import itertools
 import sys
 import warnings
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Callable, Iterator, Optional, Union
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -95,12 +96,12 @@ class HomotopyPath:
     word: Word
     normal_form: Word
     class_id: int
-    distinct: Optional[bool]
+    distinct: bool | None
     presentation: Presentation = field(repr=False)
     method: str = ""
 
     def format(self, which: str = "word") -> str:
-        """The word (or ``'normal_form'``) written with generator names."""
+        """Return the word (or ``'normal_form'``) written with generator names."""
         return self.presentation.format(self.word if which == "word" else self.normal_form)
 
     def __len__(self) -> int:
@@ -109,7 +110,7 @@ class HomotopyPath:
 
 def homotopy_classes(graph, start, goal, space: Space, k: int = 5,
                      **options) -> list[HomotopyPath]:
-    """The ``k`` cheapest paths in pairwise distinct homotopy classes, cheapest first.
+    """Return the ``k`` cheapest paths in pairwise distinct homotopy classes, cheapest first.
 
     Parameters
     ----------
@@ -147,13 +148,13 @@ def homotopy_classes(graph, start, goal, space: Space, k: int = 5,
                                  int(k)))
 
 
-def iter_homotopy_classes(graph, start, goal, space: Space, *, solver: Optional[fg.Solver] = None,
-                          heuristic: Union[str, Callable, None] = "auto",
+def iter_homotopy_classes(graph, start, goal, space: Space, *, solver: fg.Solver | None = None,
+                          heuristic: str | Callable | None = "auto",
                           target=None, max_cost: float = np.inf,
-                          max_classes_per_vertex: Optional[int] = None,
-                          bucket_width: Optional[float] = None,
-                          progress: Union[bool, Callable[[dict], None], None] = None,
-                          lgraph: Optional[LabelledGraph] = None) -> Iterator[HomotopyPath]:
+                          max_classes_per_vertex: int | None = None,
+                          bucket_width: float | None = None,
+                          progress: bool | Callable[[dict], None] | None = None,
+                          lgraph: LabelledGraph | None = None) -> Iterator[HomotopyPath]:
     """Yield optimal paths in distinct classes, cheapest first, lazily.
 
     Parameters
@@ -227,7 +228,7 @@ def iter_homotopy_classes(graph, start, goal, space: Space, *, solver: Optional[
 
 def shortest_path_in_class(graph, start, goal, space: Space, word,
                            **options) -> HomotopyPath:
-    """The cheapest path from ``start`` to ``goal`` in the class of ``word``.
+    """Return the cheapest path from ``start`` to ``goal`` in the class of ``word``.
 
     Raises
     ------
@@ -241,8 +242,10 @@ def shortest_path_in_class(graph, start, goal, space: Space, word,
 
 def shortest_loops(graph, base, space: Space, k: int = 5,
                    **options) -> list[HomotopyPath]:
-    """The ``k`` cheapest non-trivial loops at ``base`` in distinct classes (a class
-    and its inverse are different classes: each loop is also found reversed)."""
+    """Return the ``k`` cheapest non-trivial loops at ``base`` in distinct classes.
+
+    A class and its inverse are different classes: each loop is also found reversed.
+    """
     return homotopy_classes(graph, base, base, space, k, **options)
 
 
