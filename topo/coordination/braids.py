@@ -100,7 +100,7 @@ def generator_loop(space, g: int) -> np.ndarray:
     target[:, 0] = 100.0 + np.arange(1, n + 1) + jitter
     target[m - 1, 0] = 0.0 + jitter[m - 1]
     target[p - 1, 0] = 0.5 + jitter[p - 1]
-    for k, s in zip(range(m + 1, p), sigma):
+    for k, s in zip(range(m + 1, p), sigma, strict=True):
         target[k - 1, 0] = (1.5 + 0.01 * k if s == "+" else -1.0 - 0.01 * k) + jitter[k - 1]
     low = target.copy()
     low[m - 1, 1], low[p - 1, 1] = 0.0, 1.0

@@ -90,37 +90,37 @@ def relator_loops(space) -> list[RelatorLoop]:
         for ranks, kind in _Y_ORDERS.items():
             for signs in product((-1, 1), repeat=len(others)):
                 base = _base(n)
-                for k, s in zip(others, signs):
+                for k, s in zip(others, signs, strict=True):
                     base[k - 1, 0] = s * (1 + 0.01 * k)
-                for r, rob in zip(ranks, (m, nn, p)):
+                for r, rob in zip(ranks, (m, nn, p), strict=True):
                     base[rob - 1] = (0.0, float(r))
                 path = np.repeat(base[None], len(theta), axis=0)
-                for shift, rob in zip((0, -2, 2), (m, nn, p)):
+                for shift, rob in zip((0, -2, 2), (m, nn, p), strict=True):
                     path[:, rob - 1, 0] = 0.3 * np.cos(theta + shift * np.pi / 3)
-                loops.append(RelatorLoop(kind, (m, nn, p), tuple(zip(others, signs)),
+                loops.append(RelatorLoop(kind, (m, nn, p), tuple(zip(others, signs, strict=True)),
                                          path, space.word(path)))
-    for (i, j), (k, l) in combinations(combinations(range(1, n + 1), 2), 2):
-        if len({i, j, k, l}) < 4:
+    for (i, j), (k, ll) in combinations(combinations(range(1, n + 1), 2), 2):
+        if len({i, j, k, ll}) < 4:
             continue
-        relevant = [r for r in range(1, n + 1) if r not in (i, j, k, l)
-                    and (i < r < j or k < r < l)]
-        for where in (-1, 1):                      # pair (k, l) left or right of (i, j)
+        relevant = [r for r in range(1, n + 1) if r not in (i, j, k, ll)
+                    and (i < r < j or k < r < ll)]
+        for where in (-1, 1):                      # pair (k, ll) left or right of (i, j)
             cb = 2.0 * where
             for sides in product((-1, 0, 1), repeat=len(relevant)):
                 for yi, yk in product((0, 1), repeat=2):
                     base = _base(n)
-                    for r, s in zip(relevant, sides):
+                    for r, s in zip(relevant, sides, strict=True):
                         base[r - 1, 0] = (-3.0, where * 1.0, 3.0)[s + 1] + 0.01 * r
                     base[[i - 1, j - 1], 1] = (yi, 1 - yi)
-                    base[[k - 1, l - 1], 1] = (yk + 0.5, 1.5 - yk)
+                    base[[k - 1, ll - 1], 1] = (yk + 0.5, 1.5 - yk)
                     path = np.repeat(base[None], len(theta), axis=0)
                     path[:, i - 1, 0] = 0.15 * np.cos(theta)
                     path[:, j - 1, 0] = -0.15 * np.cos(theta)
                     path[:, k - 1, 0] = cb + 0.15 * np.sin(theta)
-                    path[:, l - 1, 0] = cb - 0.15 * np.sin(theta)
+                    path[:, ll - 1, 0] = cb - 0.15 * np.sin(theta)
                     kind = "2" if (yi, yk) == (0, 0) else "trivial"
-                    loops.append(RelatorLoop(kind, (i, j, k, l),
-                                             ((("where", where),) + tuple(zip(relevant, sides))),
+                    sides_info = (("where", where),) + tuple(zip(relevant, sides, strict=True))
+                    loops.append(RelatorLoop(kind, (i, j, k, ll), sides_info,
                                              path, space.word(path)))
     return loops
 
@@ -190,7 +190,7 @@ def paper_relators(space, type2: str = "all") -> list[tuple[str, Word]]:
     for m, nn, p in combinations(range(1, n + 1), 3):
         others = [k for k in range(m + 1, p) if k != nn]
         for vals in product("+-", repeat=len(others)):
-            signs = dict(zip(others, vals))
+            signs = dict(zip(others, vals, strict=True))
             a = u(m, nn, signs)
             c = u(nn, p, signs)
             minus = u(m, p, {**signs, nn: "-"})
@@ -199,27 +199,27 @@ def paper_relators(space, type2: str = "all") -> list[tuple[str, Word]]:
             out.append(("1b", a * minus * a.inverse() * plus.inverse()))
             out.append(("1c", minus * c * plus.inverse() * c.inverse()))
     pairs = list(combinations(range(1, n + 1), 2))
-    for (i, j), (k, l) in combinations(pairs, 2):
-        if len({i, j, k, l}) < 4:
+    for (i, j), (k, ll) in combinations(pairs, 2):
+        if len({i, j, k, ll}) < 4:
             continue
         for s1 in product("+-", repeat=j - i - 1):
-            for s2 in product("+-", repeat=l - k - 1):
-                sig1 = dict(zip(range(i + 1, j), s1))
-                sig2 = dict(zip(range(k + 1, l), s2))
-                if type2 == "geometric" and not _compatible(i, j, sig1, k, l, sig2):
+            for s2 in product("+-", repeat=ll - k - 1):
+                sig1 = dict(zip(range(i + 1, j), s1, strict=True))
+                sig2 = dict(zip(range(k + 1, ll), s2, strict=True))
+                if type2 == "geometric" and not _compatible(i, j, sig1, k, ll, sig2):
                     continue
-                x, y = u(i, j, sig1), u(k, l, sig2)
+                x, y = u(i, j, sig1), u(k, ll, sig2)
                 out.append(("2", x * y * x.inverse() * y.inverse()))
     return out
 
 
-def _compatible(i, j, sig1, k, l, sig2) -> bool:
-    """Do the two pieces meet? Pair (k,l) is on one side of pair (i,j), and vice versa."""
-    for where in ("+", "-"):        # where: side of (k, l) relative to (i, j)
+def _compatible(i, j, sig1, k, ll, sig2) -> bool:
+    """Do the two pieces meet? Pair (k,ll) is on one side of pair (i,j), and vice versa."""
+    for where in ("+", "-"):        # where: side of (k, ll) relative to (i, j)
         back = "-" if where == "+" else "+"
-        if all(sig1[r] == where for r in (k, l) if r in sig1) and \
+        if all(sig1[r] == where for r in (k, ll) if r in sig1) and \
                 all(sig2[r] == back for r in (i, j) if r in sig2):
-            others = set(sig1) & set(sig2) - {i, j, k, l}
+            others = set(sig1) & set(sig2) - {i, j, k, ll}
             # a robot in both ranges may sit left, between or right: any combination
             # except "right of the left pair and left of the right pair" is free
             if all(_both_ok(sig1[r], sig2[r], where) for r in others):

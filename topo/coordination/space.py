@@ -118,7 +118,7 @@ class CoordinationSpace(SpaceBase):
                 pieces.append((m, p, tuple(sigma)))
         names = tuple(piece_name(m, p, s, n) for m, p, s in pieces)
         index = {name: i + 1 for i, name in enumerate(names)}
-        for i, (m, p, s) in enumerate(pieces):      # aliases u13p / u13m for u13+ / u13-
+        for i, (_m, _p, s) in enumerate(pieces):    # aliases u13p / u13m for u13+ / u13-
             if len(s) == 1:
                 index.setdefault(names[i][:-1] + ("p" if s[0] == "+" else "m"), i + 1)
         if n == 3:
@@ -248,11 +248,11 @@ class CoordinationSpace(SpaceBase):
             k, d0, d1, sden = k[below], d0[below], d1[below], sden[below]
             positive = d0 < 0
             bits = np.zeros(len(k), np.int64)
-            for l in range(i + 1, j):
-                f0 = x0[k, l] - x0[k, i]
-                f1 = x1[k, l] - x1[k, i]
-                side = (d0 * f1 - d1 * f0) * sden           # sign of x_l - x_m at t*
-                g = vx[k, l] - vx[k, j]                     # robot l's speed relative to p
+            for r in range(i + 1, j):
+                f0 = x0[k, r] - x0[k, i]
+                f1 = x1[k, r] - x1[k, i]
+                side = (d0 * f1 - d1 * f0) * sden           # sign of x_r - x_m at t*
+                g = vx[k, r] - vx[k, j]                     # robot r's speed relative to p
                 right = (side > 0) | ((side == 0) & np.where(positive, g <= 0, g >= 0))
                 bits = 2 * bits + (~right)
             gen = base + bits + 1
@@ -262,7 +262,7 @@ class CoordinationSpace(SpaceBase):
                           -vp, np.where(positive, -p, p)))
         if not parts:
             return np.zeros(len(a) + 1, np.int64), np.zeros(0, np.int64)
-        cols = [np.concatenate(c) for c in zip(*parts)]
+        cols = [np.concatenate(c) for c in zip(*parts, strict=True)]
         return build_csr(len(a), cols[0], cols[1], cols[2:])
 
     def word(self, path) -> Word:

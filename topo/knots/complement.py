@@ -107,7 +107,7 @@ class LinkComplement(SegmentWords, SpaceBase):
 
     @classmethod
     def from_polygons(cls, components, projection=None, radius: float | None = None,
-                      seed: int = 0, max_tries: int = 32) -> "LinkComplement":
+                      seed: int = 0, max_tries: int = 32) -> LinkComplement:
         """Build the complement of closed polygons (one ``(n, 3)`` array per component).
 
         Parameters
@@ -140,7 +140,7 @@ class LinkComplement(SegmentWords, SpaceBase):
 
     @classmethod
     def from_graph(cls, vertices, edges, projection=None, radius: float | None = None,
-                   seed: int = 0, max_tries: int = 32) -> "LinkComplement":
+                   seed: int = 0, max_tries: int = 32) -> LinkComplement:
         """Build the complement of a spatial graph (e.g. a genus-2 handlebody's skeleton).
 
         Parameters
@@ -211,7 +211,7 @@ class LinkComplement(SegmentWords, SpaceBase):
         signs = np.array([1, -1, 1, -1])
         out = []
         for quad in self.diagram.quadrants:
-            out.append(Word([int(s * f) for s, f in zip(signs, quad) if f != 0]))
+            out.append(Word([int(s * f) for s, f in zip(signs, quad, strict=True) if f != 0]))
         return tuple(out)
 
     def crossing_loop(self, c: int, n: int = 8) -> np.ndarray:

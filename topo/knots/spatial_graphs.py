@@ -203,7 +203,7 @@ class GraphDiagram(Diagram):
             ring[n] = [hs[i] for i in np.argsort(ang, kind="stable")]
             self._check_vertex_directions(n - C, heading[ring[n]], direction)
         nxt = np.empty(H, dtype=np.int64)
-        for n, hs in ring.items():
+        for _n, hs in ring.items():
             for pos, h in enumerate(hs):   # arriving along twin(h): turn to the ray before h
                 nxt[h ^ 1] = hs[(pos - 1) % len(hs)]
         piece_area = np.array([0.5 * np.sum(_cross(ln[:-1, :2], ln[1:, :2])) for ln in lines])

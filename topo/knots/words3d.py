@@ -82,10 +82,10 @@ class SegmentWords:
         offs, lets = [np.zeros(1, dtype=np.int64)], []
         base = 0
         for k in range(0, len(s), chunk):
-            o, l = segment_letters(self.diagram, s[k:k + chunk], e[k:k + chunk])
+            o, let = segment_letters(self.diagram, s[k:k + chunk], e[k:k + chunk])
             offs.append(o[1:] + base)
-            lets.append(l)
-            base += len(l)
+            lets.append(let)
+            base += len(let)
         letters = np.concatenate(lets) if lets else np.zeros(0, dtype=np.int64)
         return np.concatenate(offs), letters
 
@@ -144,9 +144,9 @@ class SegmentWords:
             qi2, sj2 = candidate_pairs(pa[lq, :2], pb[lq, :2], D.segs.start[:, :2],
                                        D.segs.end[:, :2])
             pairs = np.r_[sq[qi], lq[qi2]], np.r_[sj, sj2]
-            o, l = segment_letters(D, pa, pb, ends, pairs)
+            o, let = segment_letters(D, pa, pb, ends, pairs)
             count[q] = np.diff(o)
-            parts.append(l)
+            parts.append(let)
         offsets = np.zeros(N + 1, dtype=np.int64)
         np.cumsum(count, out=offsets[1:])
         letters = np.zeros(int(offsets[-1]), dtype=np.int64)
