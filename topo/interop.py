@@ -30,8 +30,9 @@ from __future__ import annotations
 import ast
 import csv
 import io
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Any, Sequence, Union
+from typing import Any
 
 import numpy as np
 
@@ -43,10 +44,10 @@ from .knots.complement import LinkComplement
 __all__ = ["link_from_points", "link_from_pd", "polygons_from_pd", "read_polygons_csv",
            "save_path", "load_path"]
 
-PathLike = Union[str, Path]
+PathLike = str | Path
 
 
-def link_from_points(points: Union[PathLike, np.ndarray, Sequence], **options):
+def link_from_points(points: PathLike | np.ndarray | Sequence, **options):
     """The complement of closed 3-D polygons given as points (arrays or a CSV file).
 
     Parameters
@@ -78,7 +79,7 @@ def link_from_points(points: Union[PathLike, np.ndarray, Sequence], **options):
                                          for i, c in enumerate(components)], **options)
 
 
-def read_polygons_csv(source: Union[PathLike, io.TextIOBase]) -> list[np.ndarray]:
+def read_polygons_csv(source: PathLike | io.TextIOBase) -> list[np.ndarray]:
     """Closed polygons from CSV: columns ``x, y, z`` and optionally ``component``.
 
     Rows of one component are consecutive vertices; without a ``component`` column the

@@ -24,6 +24,11 @@ __all__ = ["trefoil", "figure_eight", "torus_knot", "hopf", "borromean", "unlink
            "get", "names", "get_graph", "graph_names"]
 
 
+#: default of :func:`with_loops`: no graph vertices (read-only, shared by all calls)
+_NO_VERTICES = np.zeros((0, 3))
+_NO_VERTICES.flags.writeable = False
+
+
 def _sample(f, n: int, sigma: float, seed: int) -> np.ndarray:
     t = 2 * np.pi * np.arange(n) / n
     v = np.asarray(f(t), dtype=float).T
@@ -119,7 +124,7 @@ def handcuff_graph(n: int = 24, sigma: float = 0.01, seed: int = 0):
     return V, [(0, 0, noise(left)), (0, 1, bridge), (1, 1, noise(right))]
 
 
-def with_loops(polygons, vertices=np.zeros((0, 3)), edges=()):
+def with_loops(polygons, vertices=_NO_VERTICES, edges=()):
     """A spatial graph that adds closed polygons (as loop edges at their first vertex) to
     ``(vertices, edges)``, so a link and a graph can form one obstacle."""
     V = [np.asarray(vertices, dtype=float).reshape(-1, 3)]

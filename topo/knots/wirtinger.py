@@ -37,6 +37,10 @@ from fpgroups.proofs import Consequence, Factor
 __all__ = ["wirtinger_presentation", "dehn_to_wirtinger", "wirtinger_relator_signs"]
 
 
+#: the empty proof (of the empty product); Consequence is frozen, so one instance serves
+_EMPTY_PROOF = Consequence()
+
+
 def _g(i: int, e: int = 1) -> Word:
     return Word._from_reduced((e * i,)) if i else Word()
 
@@ -59,7 +63,7 @@ def _meridian(D, p: int) -> Word:
     return _g(int(D.right_face[p]), -1) * _g(int(D.left_face[p]))
 
 
-def _block_proof(items, tail: Consequence = Consequence()) -> Consequence:
+def _block_proof(items, tail: Consequence = _EMPTY_PROOF) -> Consequence:
     """Proof of ``prod(items)`` from proofs of its blocks (``("b", word, proof, sign)``),
     when the product of the plain words (``("w", word)``) is proven trivial by ``tail``."""
     factors, prefix = [], Word()
@@ -167,7 +171,7 @@ def dehn_to_wirtinger(D, dehn: Presentation, wirt: Presentation | None = None) -
                                      ("w", xo.inverse()), ("b", w_of(p2), w_proof[p2], -1),
                                      ("w", q3.inverse())]))
     bwd_rel = []
-    for c, ring in enumerate(rings):
+    for _c, ring in enumerate(rings):
         items = []
         for p, s in ring:
             m, blk = _meridian(D, p), ("b", None, d_proof[p], None)
