@@ -36,7 +36,7 @@ def build_csr(n_segments: int, segment: np.ndarray, letters: np.ndarray,
 
 
 def csr_word(offsets: np.ndarray, letters: np.ndarray) -> Word:
-    """The free reduction of all letters in order (the word of the whole polyline)."""
+    """Return the free reduction of all letters in order (the word of the whole polyline)."""
     return Word(letters[offsets[0]:offsets[-1]].tolist())
 
 

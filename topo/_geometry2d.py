@@ -21,7 +21,7 @@ def _orient(ax, ay, bx, by, cx, cy):
 
 
 def points_in_polygon(points: np.ndarray, vertices: np.ndarray) -> np.ndarray:
-    """True where a point lies in the closed polygon (interior or boundary).
+    """Return True where a point lies in the closed polygon (interior or boundary).
 
     Even-odd rule with a horizontal ray; boundary points are detected exactly first.
 
@@ -52,7 +52,7 @@ def points_in_polygon(points: np.ndarray, vertices: np.ndarray) -> np.ndarray:
 
 
 def points_strictly_in_polygon(points: np.ndarray, vertices: np.ndarray) -> np.ndarray:
-    """True where a point lies in the open polygon (interior, not on the boundary).
+    """Return True where a point lies in the open polygon (interior, not on the boundary).
 
     Examples
     --------
@@ -66,7 +66,7 @@ def points_strictly_in_polygon(points: np.ndarray, vertices: np.ndarray) -> np.n
 
 def segments_hit_polygon(starts: np.ndarray, ends: np.ndarray,
                          vertices: np.ndarray) -> np.ndarray:
-    """True where the closed segment meets the closed polygon.
+    """Return True where the closed segment meets the closed polygon.
 
     Examples
     --------
@@ -82,7 +82,7 @@ def segments_hit_polygon(starts: np.ndarray, ends: np.ndarray,
 
 def segments_cross_boundary(starts: np.ndarray, ends: np.ndarray,
                             vertices: np.ndarray) -> np.ndarray:
-    """True where the closed segment meets the polygon's boundary (some closed edge).
+    """Return True where the closed segment meets the polygon's boundary (some closed edge).
 
     Examples
     --------
@@ -115,7 +115,7 @@ def segments_cross_boundary(starts: np.ndarray, ends: np.ndarray,
 
 
 def points_in_disk(points: np.ndarray, center, radius: float) -> np.ndarray:
-    """True where a point lies in the closed disk.
+    """Return True where a point lies in the closed disk.
 
     Examples
     --------
@@ -128,7 +128,7 @@ def points_in_disk(points: np.ndarray, center, radius: float) -> np.ndarray:
 
 def segments_hit_disk(starts: np.ndarray, ends: np.ndarray, center, radius: float
                       ) -> np.ndarray:
-    """True where the closed segment meets the closed disk.
+    """Return True where the closed segment meets the closed disk.
 
     Examples
     --------

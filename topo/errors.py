@@ -49,15 +49,20 @@ class GeometryError(TopoError, ValueError):
 
 
 class InvalidObstacleError(GeometryError):
-    """Obstacles cannot be built as given: malformed polygons, disks, tori, slabs, link
-    components, graph edges or files and PD codes describing them; obstacles that meet;
-    a representative point, ray or projection direction, or tube radius that does not fit
-    them; a robot count below 2."""
+    """Obstacles cannot be built as given.
+
+    Malformed polygons, disks, tori, slabs, link components, graph edges or files and PD
+    codes describing them; obstacles that meet; a representative point, ray or projection
+    direction, or tube radius that does not fit them; a robot count below 2.
+    """
 
 
 class InvalidPathError(GeometryError):
-    """A path, point or segment array has the wrong shape or non-finite coordinates, or is
-    not in the general position an operation needs."""
+    """A path, point or segment array that an operation cannot use.
+
+    It has the wrong shape or non-finite coordinates, or is not in the general position
+    the operation needs.
+    """
 
 
 class IrregularProjectionError(GeometryError):
@@ -134,6 +139,9 @@ class UnknownCatalogueEntryError(TopoError, KeyError):
 
 
 class DerivationMismatchError(TopoError):
-    """Two independent derivations of the same object disagree (the crossing relator from
-    the planar map and from the path-word code, a vertex loop that should be freely
-    trivial, a generator loop's word): a convention or geometry bug, worth reporting."""
+    """Two independent derivations of the same object disagree.
+
+    The objects derived twice: the crossing relator (from the planar map and from the
+    path-word code), a vertex loop that should be freely trivial, a generator loop's word.
+    A mismatch is a convention or geometry bug, worth reporting.
+    """

@@ -48,7 +48,7 @@ PathLike = str | Path
 
 
 def link_from_points(points: PathLike | np.ndarray | Sequence, **options):
-    """The complement of closed 3-D polygons given as points (arrays or a CSV file).
+    """Build the complement of closed 3-D polygons given as points (arrays or a CSV file).
 
     Parameters
     ----------
@@ -80,7 +80,7 @@ def link_from_points(points: PathLike | np.ndarray | Sequence, **options):
 
 
 def read_polygons_csv(source: PathLike | io.TextIOBase) -> list[np.ndarray]:
-    """Closed polygons from CSV: columns ``x, y, z`` and optionally ``component``.
+    """Read closed polygons from CSV: columns ``x, y, z`` and optionally ``component``.
 
     Rows of one component are consecutive vertices; without a ``component`` column the
     file holds one polygon. A header row is required.
@@ -113,7 +113,7 @@ def read_polygons_csv(source: PathLike | io.TextIOBase) -> list[np.ndarray]:
 
 
 def polygons_from_pd(pd: Any, height: float = 0.3, size: float = 8.0) -> list[np.ndarray]:
-    """Closed 3-D polygons whose z-projection is the diagram of a PD code.
+    """Build closed 3-D polygons whose z-projection is the diagram of a PD code.
 
     Parameters
     ----------
@@ -162,7 +162,7 @@ def polygons_from_pd(pd: Any, height: float = 0.3, size: float = 8.0) -> list[np
 
 
 def link_from_pd(pd: Any, height: float = 0.3, size: float = 8.0, **options):
-    """The complement of the knot or link of a PD code (see :func:`polygons_from_pd`).
+    """Build the complement of the knot or link of a PD code (see :func:`polygons_from_pd`).
 
     Raises
     ------

@@ -38,13 +38,13 @@ def _sample(f, n: int, sigma: float, seed: int) -> np.ndarray:
 
 
 def trefoil(n: int = 96, sigma: float = 0.01, seed: int = 0) -> list[np.ndarray]:
-    """The trefoil ``(sin t + 2 sin 2t, cos t - 2 cos 2t, -sin 3t)`` (3 crossings)."""
+    """Return the trefoil ``(sin t + 2 sin 2t, cos t - 2 cos 2t, -sin 3t)`` (3 crossings)."""
     return [_sample(lambda t: (np.sin(t) + 2 * np.sin(2 * t), np.cos(t) - 2 * np.cos(2 * t),
                                -np.sin(3 * t)), n, sigma, seed)]
 
 
 def figure_eight(n: int = 120, sigma: float = 0.01, seed: int = 0) -> list[np.ndarray]:
-    """The figure-eight knot ``((2 + cos 2t) cos 3t, (2 + cos 2t) sin 3t, sin 4t)``."""
+    """Return the figure-eight knot ``((2 + cos 2t) cos 3t, (2 + cos 2t) sin 3t, sin 4t)``."""
     return [_sample(lambda t: ((2 + np.cos(2 * t)) * np.cos(3 * t),
                                (2 + np.cos(2 * t)) * np.sin(3 * t), np.sin(4 * t)),
                     n, sigma, seed)]
@@ -52,9 +52,10 @@ def figure_eight(n: int = 120, sigma: float = 0.01, seed: int = 0) -> list[np.nd
 
 def torus_knot(p: int = 2, q: int = 3, n: int | None = None, sigma: float = 0.01,
                seed: int = 0) -> list[np.ndarray]:
-    """The (p, q) torus knot ``((3 + 1.2 cos qt) cos pt, (3 + 1.2 cos qt) sin pt, 1.2 sin qt)``.
+    """Return the (p, q) torus knot.
 
-    For coprime p < q its z-projection has q (p - 1) crossings.
+    The curve is ``((3 + 1.2 cos qt) cos pt, (3 + 1.2 cos qt) sin pt, 1.2 sin qt)``; for
+    coprime p < q its z-projection has q (p - 1) crossings.
     """
     n = n or 20 * (p + q)
     return [_sample(lambda t: ((3 + 1.2 * np.cos(q * t)) * np.cos(p * t),
@@ -71,8 +72,10 @@ def hopf(n: int = 64, sigma: float = 0.01, seed: int = 0) -> list[np.ndarray]:
 
 
 def borromean(n: int = 64, sigma: float = 0.01, seed: int = 0) -> list[np.ndarray]:
-    """Three orthogonal ellipses (each seen edge-on along one axis: the z-projection is
-    degenerate, so automatic projection must rotate)."""
+    """Three orthogonal ellipses, each seen edge-on along one axis.
+
+    The z-projection is degenerate, so automatic projection must rotate.
+    """
     return [_sample(lambda t: (2 * np.cos(t), np.sin(t), 0 * t), n, sigma, seed),
             _sample(lambda t: (0 * t, 2 * np.cos(t), np.sin(t)), n, sigma, seed + 1),
             _sample(lambda t: (np.sin(t), 0 * t, 2 * np.cos(t)), n, sigma, seed + 2)]
@@ -85,9 +88,12 @@ def unlink(k: int = 2, n: int = 64, sigma: float = 0.01, seed: int = 0) -> list[
 
 
 def whitehead(n: int = 96, sigma: float = 0.005, seed: int = 0) -> list[np.ndarray]:
-    """The Whitehead link: a figure-eight curve (one self-crossing) whose lobes are
-    clasped by an ellipse passing alternately over and under (5 crossings, alternating,
-    linking number 0; Alexander polynomial ``(t - 1)^3`` with both meridians sent to t)."""
+    """Return the Whitehead link (5 crossings, alternating, linking number 0).
+
+    A figure-eight curve (one self-crossing) whose lobes are clasped by an ellipse passing
+    alternately over and under; Alexander polynomial ``(t - 1)^3`` with both meridians
+    sent to t.
+    """
     return [_sample(lambda t: (np.cos(t), np.sin(2 * t) / 2, 0.15 * np.sin(t)),
                     n, sigma, seed),
             _sample(lambda t: (0.85 * np.cos(t), 0.28 * np.sin(t),
@@ -96,8 +102,11 @@ def whitehead(n: int = 96, sigma: float = 0.005, seed: int = 0) -> list[np.ndarr
 
 def theta_graph(n: int = 24, sigma: float = 0.01, seed: int = 0, center=(0.0, 0.0, 0.0),
                 size: float = 2.0):
-    """An unknotted theta graph (the skeleton of a genus-2 handlebody): two vertices
-    joined by three arcs in (almost) the plane z = 0. Returns ``(vertices, edges)``."""
+    """Return an unknotted theta graph (the skeleton of a genus-2 handlebody).
+
+    Two vertices joined by three arcs in (almost) the plane z = 0. Returns
+    ``(vertices, edges)``.
+    """
     c = np.asarray(center, dtype=float)
     V = c + size * np.array([[-1.0, 0.0, 0.0], [1.0, 0.0, 0.0]])
     rng = np.random.default_rng(seed)
@@ -113,7 +122,9 @@ def theta_graph(n: int = 24, sigma: float = 0.01, seed: int = 0, center=(0.0, 0.
 
 def handcuff_graph(n: int = 24, sigma: float = 0.01, seed: int = 0):
     """Two loops joined by an edge (the other genus-2 skeleton), in (almost) a plane.
-    Returns ``(vertices, edges)``."""
+
+    Returns ``(vertices, edges)``.
+    """
     V = np.array([[-1.0, 0.0, 0.0], [1.0, 0.0, 0.0]])
     rng = np.random.default_rng(seed)
     s = 2 * np.pi * np.arange(1, n) / n
@@ -125,8 +136,11 @@ def handcuff_graph(n: int = 24, sigma: float = 0.01, seed: int = 0):
 
 
 def with_loops(polygons, vertices=_NO_VERTICES, edges=()):
-    """A spatial graph that adds closed polygons (as loop edges at their first vertex) to
-    ``(vertices, edges)``, so a link and a graph can form one obstacle."""
+    """Return the spatial graph ``(vertices, edges)`` with closed polygons added to it.
+
+    Each polygon becomes a loop edge at its first vertex, so a link and a graph can form
+    one obstacle.
+    """
     V = [np.asarray(vertices, dtype=float).reshape(-1, 3)]
     E = list(edges)
     n = len(V[0])
@@ -139,9 +153,11 @@ def with_loops(polygons, vertices=_NO_VERTICES, edges=()):
 
 
 def torus_knot_genus2(scale: float = 0.75, n: int = 487, sigma: float = 0.01, seed: int = 0):
-    """The paper's Figure 7(c) obstacle: the (3,8) torus knot threading one hole of an
-    unknotted genus-2 handlebody (a theta graph in the plane y = 0 whose first hole
-    surrounds the torus' tube; the knot passes through it 3 times). ``(vertices, edges)``.
+    """Return the paper's Figure 7(c) obstacle as ``(vertices, edges)``.
+
+    The (3,8) torus knot threading one hole of an unknotted genus-2 handlebody (a theta
+    graph in the plane y = 0 whose first hole surrounds the torus' tube; the knot passes
+    through it 3 times).
     """
     c, a = 3 * scale, 1.8 * scale            # the hole: a circle around the tube at (c, 0)
     t = np.linspace(0, np.pi, 25)[1:-1]
@@ -177,7 +193,7 @@ def names() -> list[str]:
 
 
 def get(name: str) -> list[np.ndarray]:
-    """The polygons of a catalogue entry.
+    """Return the polygons of a catalogue entry.
 
     Raises
     ------
@@ -195,7 +211,7 @@ def graph_names() -> list[str]:
 
 
 def get_graph(name: str):
-    """The ``(vertices, edges)`` of a catalogue spatial graph.
+    """Return the ``(vertices, edges)`` of a catalogue spatial graph.
 
     Raises
     ------

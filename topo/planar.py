@@ -204,7 +204,7 @@ class PlanarSpace(SpaceBase):
         return out
 
     def free_points(self, points) -> np.ndarray:
-        """True where a point is outside every (closed) obstacle."""
+        """Return True where a point is outside every (closed) obstacle."""
         p = np.asarray(points, float)
         if p.ndim != 2 or p.shape[1] != 2:
             raise InvalidPathError(f"points must have shape (m, 2), got {p.shape}")
@@ -270,7 +270,7 @@ class PlanarSpace(SpaceBase):
         return build_csr(m, seg, letters, [t, letters])
 
     def word(self, path) -> Word:
-        """The freely reduced word of a polyline (its h-signature).
+        """Return the freely reduced word of a polyline (its h-signature).
 
         Parameters
         ----------

@@ -73,7 +73,7 @@ class Space(Protocol):
         ...
 
     def segment_words(self, starts, ends) -> tuple[np.ndarray, np.ndarray]:
-        """The letters of many straight segments at once, in CSR layout.
+        """Return the letters of many straight segments at once, in CSR layout.
 
         Parameters
         ----------
@@ -125,7 +125,7 @@ class Space(Protocol):
         ...
 
     def word(self, path) -> Word:
-        """The h-signature of a polyline: its signed surface crossings, freely reduced.
+        """Return the h-signature of a polyline: its signed surface crossings, freely reduced.
 
         Parameters
         ----------
@@ -189,7 +189,9 @@ class SpaceBase:
 
     # -- free space ----------------------------------------------------------------------
     def free_points(self, points) -> np.ndarray:
-        """True where a point lies outside every closed obstacle; see :meth:`Space.free_points`.
+        """Return True where a point lies outside every closed obstacle.
+
+        See :meth:`Space.free_points`.
 
         Raises
         ------
@@ -203,12 +205,14 @@ class SpaceBase:
         return ~self.obstacle_hits(p, p).any(axis=1)
 
     def free_segments(self, starts, ends) -> np.ndarray:
-        """True where the closed segment avoids every closed obstacle."""
+        """Return True where the closed segment avoids every closed obstacle."""
         return ~self.obstacle_hits(starts, ends).any(axis=1)
 
     # -- path words --------------------------------------------------------------------
     def word(self, path) -> Word:
-        """The freely reduced word of a polyline (its h-signature); see :meth:`Space.word`.
+        """Return the freely reduced word of a polyline (its h-signature).
+
+        See :meth:`Space.word`.
 
         Raises
         ------
@@ -227,7 +231,7 @@ class SpaceBase:
         return Word(self.segment_words(q, r)[1].tolist())
 
     def _path_shape(self) -> tuple[int, ...]:
-        """The shape ``P`` of one point (default ``(dim,)``)."""
+        """Return the shape ``P`` of one point (default ``(dim,)``)."""
         return (self.dim,)
 
     def _first_collision(self, starts: np.ndarray, ends: np.ndarray):
@@ -244,7 +248,7 @@ class SpaceBase:
 
     def _collision_error(self, starts: np.ndarray, ends: np.ndarray, segment: int, obstacle,
                          single_point: bool = False) -> ObstacleCollisionError:
-        """The exception for segment ``segment`` meeting ``obstacle``."""
+        """Return the exception for segment ``segment`` meeting ``obstacle``."""
         if single_point:
             return ObstacleCollisionError(
                 f"path vertex 0 ({starts[0].tolist()}) lies in obstacle {obstacle}",
@@ -255,7 +259,13 @@ class SpaceBase:
 
 
 def _as_path(path, shape: tuple[int, ...]) -> np.ndarray:
-    """A path as a float64 array of shape ``(T, *shape)``, T >= 1 (raises InvalidPathError)."""
+    """Return ``path`` as a float64 array of shape ``(T, *shape)``, T >= 1.
+
+    Raises
+    ------
+    InvalidPathError
+        For another shape, no point at all, or non-finite coordinates.
+    """
     p = np.asarray(path, dtype=float)
     if p.ndim != 1 + len(shape) or p.shape[1:] != tuple(shape) or len(p) == 0:
         dims = ", ".join(map(str, shape))

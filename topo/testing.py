@@ -75,7 +75,7 @@ def points(space, bounds=None, *, tries: int = 20) -> st.SearchStrategy[np.ndarr
 @st.composite
 def closed_paths(draw, space, max_vertices: int = 6, *, min_vertices: int = 2, base=None,
                  bounds=None, tries: int = 20) -> np.ndarray:
-    """Closed polylines (loops) in the free part of ``space``.
+    """Generate closed polylines (loops) in the free part of ``space``.
 
     Vertices are drawn one by one, each free and joined to the previous one by a free
     segment; the path then backs up until the segment home to the base point is free
@@ -145,11 +145,12 @@ def closed_paths(draw, space, max_vertices: int = 6, *, min_vertices: int = 2, b
 
 
 def default_bounds(space, margin: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
-    """A box around the obstacles of ``space``, widened by ``margin`` and a quarter of its size.
+    """Return a box around the obstacles of ``space``, with a margin.
 
-    Reads the obstacles' public geometry (disk centres and radii, polygon vertices, torus
-    centres and radii, slab outlines, link components); a coordination space gets
-    ``[-2, 2]`` per coordinate, a space with no readable obstacle ``[-5, 5]``.
+    The box is widened by ``margin`` and a quarter of its size. It reads the obstacles'
+    public geometry (disk centres and radii, polygon vertices, torus centres and radii,
+    slab outlines, link components); a coordination space gets ``[-2, 2]`` per
+    coordinate, a space with no readable obstacle ``[-5, 5]``.
 
     Returns
     -------

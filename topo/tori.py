@@ -183,7 +183,7 @@ class TorusSpace(SpaceBase):
         return build_csr(len(a), seg, let, [tt, let])
 
     def word(self, path) -> Word:
-        """The freely reduced word of a polyline in R^3.
+        """Return the freely reduced word of a polyline in R^3.
 
         Raises
         ------
@@ -203,7 +203,7 @@ class TorusSpace(SpaceBase):
 
     # -- checks ----------------------------------------------------------------------
     def _check_disjoint(self) -> None:
-        """Sampled: obstacles' skeletons avoid each other; surfaces avoid other obstacles."""
+        """Check on samples that skeletons avoid each other and surfaces avoid other obstacles."""
         for i, pts in enumerate(self._samples()):
             hits = self.obstacle_hits(pts, pts)
             hits[:, i] = False

@@ -36,7 +36,7 @@ __all__ = ["motion_braid", "base_point", "generator_loop", "braid_images", "brai
 
 
 def motion_braid(path) -> list[int]:
-    """The braid word of a joint polyline (T, N, 2) in general position.
+    """Return the braid word of a joint polyline (T, N, 2) in general position.
 
     Raises
     ------
@@ -91,7 +91,7 @@ def base_point(n: int) -> np.ndarray:
 
 
 def generator_loop(space, g: int) -> np.ndarray:
-    """A closed joint path (T, N, 2) from the base point whose word is generator ``g``."""
+    """Return a closed joint path (T, N, 2) from the base point whose word is generator ``g``."""
     n = space.n_robots
     m, p, sigma = space.pieces[g - 1]
     base = base_point(n)
@@ -115,7 +115,13 @@ def generator_loop(space, g: int) -> np.ndarray:
 
 
 def braid_images(space) -> dict[str, list[int]]:
-    """Generator name -> braid word of its generator loop (checked: the loop's word is it)."""
+    """Map each generator name to the braid word of its generator loop.
+
+    Raises
+    ------
+    DerivationMismatchError
+        If a generator loop's word is not its generator.
+    """
     out = {}
     for g, name in enumerate(space.generator_names, start=1):
         loop = generator_loop(space, g)
@@ -127,7 +133,7 @@ def braid_images(space) -> dict[str, list[int]]:
 
 
 def braid_of_word(images: dict[str, list[int]], names, w: Word) -> list[int]:
-    """The braid word of a group word under the generator images."""
+    """Return the braid word of a group word under the generator images."""
     out: list[int] = []
     for x in w:
         b = images[names[abs(x) - 1]]
@@ -136,7 +142,7 @@ def braid_of_word(images: dict[str, list[int]], names, w: Word) -> list[int]:
 
 
 def pure_braid_isomorphism(space):
-    """The isomorphism to Artin's presentation of P_N (``fpgroups.examples.pure_braid_group``).
+    """Return the isomorphism to Artin's P_N presentation (``fpgroups.examples.pure_braid_group``).
 
     Forward: each piece is eliminated through the type-1b relators,
     ``u_{m,p/sigma} = t_mn u_{m,p/sigma'} t_mn^-1`` where n is the first '+' of sigma,

@@ -154,7 +154,7 @@ def derived_relators(space) -> list[tuple[str, Word]]:
 
 
 def _rotate(core: Word) -> Word:
-    """The cyclic permutation starting at the first occurrence of the least positive letter."""
+    """Rotate ``core`` to start at the first occurrence of its least positive letter."""
     letters = core.letters
     pos = [x for x in letters if x > 0]
     if not pos:
@@ -164,7 +164,7 @@ def _rotate(core: Word) -> Word:
 
 
 def derived_presentation(space) -> Presentation:
-    """The presentation with the derived relators (types 1a, 1b, 1c, then 2)."""
+    """Return the presentation with the derived relators (types 1a, 1b, 1c, then 2)."""
     order = {"1a": 0, "1b": 1, "1c": 2, "2": 3}
     rels = [w for _, w in sorted(derived_relators(space), key=lambda kw: order[kw[0]])]
     return Presentation(space.generator_names, rels,
@@ -172,7 +172,7 @@ def derived_presentation(space) -> Presentation:
 
 
 def paper_relators(space, type2: str = "all") -> list[tuple[str, Word]]:
-    """The paper's formulas (1a) (fixed), (1b), (1c), (2) in our names.
+    """Return the paper's formulas (1a) (fixed), (1b), (1c), (2) in our names.
 
     Parameters
     ----------
@@ -233,11 +233,11 @@ def _both_ok(s1: str, s2: str, where: str) -> bool:
 
 
 def paper_n3_presentation() -> Presentation:
-    """The paper's N = 3 presentation on a, b, c, d, verbatim (section 4.1.3)."""
+    """Return the paper's N = 3 presentation on a, b, c, d, verbatim (section 4.1.3)."""
     return Presentation.parse("<a, b, c, d | a c d a^-1 b d^-1, a c a^-1 b, c d b d^-1>",
                               name="paper N=3")
 
 
 def paper_n3_substitution(space) -> dict[str, Word]:
-    """The words of our generators that the paper's a, b, c, d stand for (N = 3)."""
+    """Return the words of our generators that the paper's a, b, c, d stand for (N = 3)."""
     return {k: space.generator(name) ** e for k, (name, e) in PAPER_N3_TABLE.items()}

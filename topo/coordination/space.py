@@ -61,7 +61,7 @@ __all__ = ["CoordinationSpace", "piece_name"]
 
 
 def piece_name(m: int, p: int, sigma: tuple[str, ...], n_robots: int) -> str:
-    """Generator name of U_{m,p/sigma}: ``u12``, ``u13+``, ``u14pm`` (``u1_10`` for N >= 10).
+    """Name the generator of U_{m,p/sigma}: ``u12``, ``u13+``, ``u14pm`` (``u1_10`` for N >= 10).
 
     One sign is written as a trailing ``+``/``-`` (which the parser accepts); two or more
     as ``p``/``m`` letters, since a name may end in only one ``+`` or ``-``.
@@ -156,7 +156,7 @@ class CoordinationSpace(SpaceBase):
         return tuple(combinations(range(1, self._n + 1), 2))
 
     def generator(self, name: str) -> Word:
-        """The one-letter word of a generator name or alias.
+        """Return the one-letter word of a generator name or alias.
 
         Aliases: ``u13p``/``u13m`` for ``u13+``/``u13-``; for N = 3 the paper's letters
         ``a = u12``, ``b = u13+^-1``, ``c = u13-``, ``d = u23`` (the table under which the
@@ -266,7 +266,7 @@ class CoordinationSpace(SpaceBase):
         return build_csr(len(a), cols[0], cols[1], cols[2:])
 
     def word(self, path) -> Word:
-        """The freely reduced word of a joint polyline of shape (T, N, 2).
+        """Return the freely reduced word of a joint polyline of shape (T, N, 2).
 
         Raises
         ------

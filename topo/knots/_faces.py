@@ -19,9 +19,11 @@ __all__ = ["crossing_rays", "trace_faces", "renumber_faces"]
 
 
 def crossing_rays(D) -> np.ndarray:
-    """The four outgoing half-edges at each crossing, counterclockwise from the outgoing
-    over-strand (``(C, 4)``); ``D`` needs ``crossings``, ``segs``, ``event_of_over``,
-    ``event_of_under`` and ``ev_prev``."""
+    """Return the four outgoing half-edges at each crossing, as a ``(C, 4)`` array.
+
+    Counterclockwise from the outgoing over-strand; ``D`` needs ``crossings``, ``segs``,
+    ``event_of_over``, ``event_of_under`` and ``ev_prev``.
+    """
     c, segs = D.crossings, D.segs
     d = segs.end[:, :2] - segs.start[:, :2]
     eo, eu = D.event_of_over, D.event_of_under
@@ -76,8 +78,11 @@ def trace_faces(next_half: np.ndarray, piece_area: np.ndarray, expected: int, wh
 
 
 def renumber_faces(face: np.ndarray, unbounded: int, n_faces: int) -> np.ndarray:
-    """Face labels of the half-edges, renumbered: the unbounded face 0, the bounded faces
-    1..q in the order of their first half-edge (so region numbers are deterministic)."""
+    """Renumber the face labels of the half-edges, so that region numbers are deterministic.
+
+    The unbounded face becomes 0, the bounded faces 1..q in the order of their first
+    half-edge.
+    """
     H = len(face)
     first_seen = np.full(n_faces, H)
     np.minimum.at(first_seen, face, np.arange(H))

@@ -207,7 +207,7 @@ class LinkComplement(SegmentWords, SpaceBase):
 
     # -- the presentation -----------------------------------------------------------
     def combinatorial_relators(self) -> tuple[Word, ...]:
-        """The relators ``u_i1 u_i2^-1 u_i3 u_i4^-1`` read off the planar map."""
+        """Return the relators ``u_i1 u_i2^-1 u_i3 u_i4^-1`` read off the planar map."""
         signs = np.array([1, -1, 1, -1])
         out = []
         for quad in self.diagram.quadrants:
@@ -215,7 +215,7 @@ class LinkComplement(SegmentWords, SpaceBase):
         return tuple(out)
 
     def crossing_loop(self, c: int, n: int = 8) -> np.ndarray:
-        """A small closed horizontal loop around crossing ``c``'s vertical segment (world).
+        """Return a small closed horizontal loop around crossing ``c``'s vertical segment (world).
 
         Counterclockwise seen from the viewing direction, at mid height between the two
         strands, with radius a quarter of the distance to any other strand or vertex.
@@ -252,7 +252,7 @@ class LinkComplement(SegmentWords, SpaceBase):
         return list(rules)
 
     def wirtinger(self) -> Presentation:
-        """The Wirtinger presentation of the same diagram (one generator per arc).
+        """Return the Wirtinger presentation of the same diagram (one generator per arc).
 
         Raises
         ------
@@ -265,7 +265,7 @@ class LinkComplement(SegmentWords, SpaceBase):
         return self._cache["wirtinger"]
 
     def wirtinger_components(self) -> list[int]:
-        """The component (0-based) each Wirtinger generator is a meridian of."""
+        """Return the component (0-based) each Wirtinger generator is a meridian of."""
         D = self.diagram
         comp = [0] * D.n_arcs
         for p in range(D.n_pieces):
@@ -274,7 +274,7 @@ class LinkComplement(SegmentWords, SpaceBase):
         return comp
 
     def dehn_to_wirtinger(self):
-        """The isomorphism Dehn -> Wirtinger, with explicit proofs (``verify()`` passes).
+        """Return the isomorphism Dehn -> Wirtinger, with explicit proofs (``verify()`` passes).
 
         Raises
         ------
@@ -284,7 +284,7 @@ class LinkComplement(SegmentWords, SpaceBase):
         return dehn_to_wirtinger(self.diagram, self.presentation, self.wirtinger())
 
     def is_alternating(self) -> bool:
-        """True when every component alternates over, under, over, ... at its crossings.
+        """Return True when every component alternates over, under, over, ... at its crossings.
 
         Raises
         ------
@@ -302,7 +302,7 @@ class LinkComplement(SegmentWords, SpaceBase):
             raise NotALinkError(f"{what} is implemented for links, not spatial graphs")
 
     def solver(self, budget: float = 2.0):
-        """A word-problem solver for the Dehn presentation: the front door's best method.
+        """Return a word-problem solver for the Dehn presentation: the front door's best method.
 
         This is :func:`fpgroups.word_problem`: Knuth-Bendix through the tracked Tietze
         isomorphism (``complete=True, canonical=True`` when a confluent system is found),
@@ -326,7 +326,7 @@ class LinkComplement(SegmentWords, SpaceBase):
         return fg.word_problem(self.presentation, budget=budget)
 
     def weinbaum_c4_t4(self) -> bool:
-        """Information only: does Weinbaum's C(4)-T(4) theorem apply to this diagram?
+        """Return whether Weinbaum's C(4)-T(4) theorem applies to this diagram (information only).
 
         True for a reduced, prime, alternating knot diagram (one component, alternating,
         no nugatory crossing, and no two faces sharing more than one piece of boundary).
@@ -372,18 +372,18 @@ class LinkComplement(SegmentWords, SpaceBase):
                                        f"crossing {c} are only {gap[c]:.4g} apart")
 
     def free_points(self, points) -> np.ndarray:
-        """True for points outside every tube (distance > radius from the curves)."""
+        """Return True for points outside every tube (distance > radius from the curves)."""
         p = self._to_frame(points)
         return self._tube.free_points(p)
 
     def free_segments(self, starts, ends) -> np.ndarray:
-        """True for straight segments that stay outside every tube."""
+        """Return True for straight segments that stay outside every tube."""
         s = self._to_frame(starts)
         e = self._to_frame(ends)
         return self._tube.free_segments(s, e)
 
     def word(self, path) -> Word:
-        """The h-signature of a polyline ``(T, 3)``: its signed crossings of the ``U_i``.
+        """Return the h-signature of a polyline ``(T, 3)``: its signed crossings of the ``U_i``.
 
         Raises
         ------
@@ -417,7 +417,7 @@ class LinkComplement(SegmentWords, SpaceBase):
         return segs.component[int(np.argmin(d))]
 
     def _raw_word(self, path) -> Word:
-        """The word without the collision check (loops built next to the strands)."""
+        """Return the word without the collision check (loops built next to the strands)."""
         path = _as_path(path, (3,))
         if len(path) < 2:
             return Word()

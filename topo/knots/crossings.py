@@ -67,8 +67,10 @@ class SegmentTable:
     node_end: np.ndarray | None = None
 
     def adjacent(self, i: np.ndarray, j: np.ndarray) -> np.ndarray:
-        """True where segments ``i[k]`` and ``j[k]`` share an end point by construction
-        (consecutive along a curve, or meeting at a graph vertex)."""
+        """Return True where segments ``i[k]`` and ``j[k]`` share an end point by construction.
+
+        That is, they are consecutive along a curve, or meet at a graph vertex.
+        """
         adj = (self.next[i] == j) | (self.next[j] == i)
         if self.node_start is not None:
             ends_i = (self.node_start[i], self.node_end[i])
@@ -119,7 +121,7 @@ class Crossings:
 
 
 def projection_frame(direction) -> np.ndarray:
-    """A rotation matrix whose last row is the unit viewing direction.
+    """Return a rotation matrix whose last row is the unit viewing direction.
 
     Rows ``(e1, e2, d)`` are right-handed, so projecting along ``d = (0, 0, 1)`` is the
     identity and the diagram is seen from the +d side ('over' means larger ``p @ d``).

@@ -106,7 +106,7 @@ class Diagram:
         self.n_pieces = max(E, 1)  # piece p starts at event p (one closed piece if E == 0)
 
     def piece_at(self, seg: np.ndarray, t: np.ndarray) -> np.ndarray:
-        """The piece containing parameter ``t`` of global segment ``seg`` (vectorized)."""
+        """Return the piece containing parameter ``t`` of global segment ``seg`` (vectorized)."""
         if len(self.ev_key) == 0:
             return np.zeros(len(seg), dtype=np.int64)
         idx = np.searchsorted(self.ev_key, seg + t, "right") - 1
@@ -142,7 +142,7 @@ class Diagram:
         self.quadrants = face[rays]
 
     def piece_polyline(self, p: int) -> np.ndarray:
-        """The 3-D polyline of piece ``p`` (crossing point to crossing point)."""
+        """Return the 3-D polyline of piece ``p`` (crossing point to crossing point)."""
         segs = self.segs
         if len(self.ev_key) == 0:
             v = segs.start
@@ -228,7 +228,7 @@ class Diagram:
         self.slab_x, self.slab_table, self.slab_count = xs, table, per
 
     def _y_at(self, sub: np.ndarray, x: np.ndarray, heights: bool = True):
-        """y (and height) of sub-segments ``sub`` at abscissae ``x``."""
+        """Return y (and height) of sub-segments ``sub`` at abscissae ``x``."""
         dx = x - self._sx0[sub]
         y = self._sy0[sub] + dx * self._sdy[sub]
         return (y, self._sz0[sub] + dx * self._sdz[sub]) if heights else (y, None)

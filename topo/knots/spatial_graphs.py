@@ -45,7 +45,7 @@ __all__ = ["graph_segment_table", "edge_polylines", "GraphDiagram", "vertex_loop
 
 
 def edge_polylines(vertices, edges) -> list[np.ndarray]:
-    """The polyline ``(m, 3)`` of every edge, from its first vertex to its second.
+    """Return the polyline ``(m, 3)`` of every edge, from its first vertex to its second.
 
     Parameters
     ----------
@@ -87,7 +87,7 @@ def edge_polylines(vertices, edges) -> list[np.ndarray]:
 
 
 def graph_segment_table(vertices, edges, frame=None) -> SegmentTable:
-    """The segment table of a spatial graph (one component per edge, open chains).
+    """Return the segment table of a spatial graph (one component per edge, open chains).
 
     ``frame`` (3x3) rotates into the projection frame first (default: identity).
     """
@@ -167,7 +167,7 @@ class GraphDiagram(Diagram):
         self.piece_nodes = np.c_[start, end]
 
     def piece_polyline(self, p: int) -> np.ndarray:
-        """The 3-D polyline of piece ``p`` (node to node, in the edge's direction)."""
+        """Return the 3-D polyline of piece ``p`` (node to node, in the edge's direction)."""
         segs = self.segs
         sa, ta = int(self.ev_seg[p]), float(self.ev_t[p])
         q = int(self.ev_next[p])
@@ -229,12 +229,13 @@ class GraphDiagram(Diagram):
 
 
 def vertex_loop(space, v: int, n: int = 24) -> np.ndarray:
-    """A loop (world coordinates) on a small sphere around graph vertex ``v`` that
-    encircles all the edges at ``v`` (contractible through the cap it bounds).
+    """Return a loop around graph vertex ``v`` that encircles all the edges at ``v``.
 
-    The sphere's radius is 0.45 times the distance from the vertex to anything not
-    incident to it (and to the first bend of its edges); the loop is a circle around the
-    direction farthest from all edge directions, as wide as the tube allows.
+    The loop (world coordinates) lies on a small sphere around ``v`` and is contractible
+    through the cap it bounds. The sphere's radius is 0.45 times the distance from the
+    vertex to anything not incident to it (and to the first bend of its edges); the loop is
+    a circle around the direction farthest from all edge directions, as wide as the tube
+    allows.
 
     Raises
     ------
@@ -303,7 +304,7 @@ def vertex_loop(space, v: int, n: int = 24) -> np.ndarray:
 
 
 def vertex_clearance(segs: SegmentTable) -> float:
-    """The smallest distance from a graph vertex to an edge not incident to it."""
+    """Return the smallest distance from a graph vertex to an edge not incident to it."""
     best = np.inf
     for v in np.unique(segs.node_start[segs.node_start >= 0]):
         at = (segs.node_start == v) | (segs.node_end == v)
@@ -317,8 +318,9 @@ def vertex_clearance(segs: SegmentTable) -> float:
 
 
 def check_vertex_loops(space) -> None:
-    """Check that every vertex loop's word is freely trivial (there is no relator at a
-    graph vertex; see the module text).
+    """Check that every vertex loop's word is freely trivial.
+
+    There is no relator at a graph vertex; see the module text.
 
     Raises
     ------

@@ -1,4 +1,4 @@
-"""Distances to a polygonal curve, vectorized: is a point or a segment outside the tube?
+"""Distances to a polygonal curve, vectorized: which points and segments avoid the tube.
 
 The curve's segments are hashed into a uniform grid of cubic cells (a cell list); a query
 point or segment is compared only with the curve segments that share a cell with its
@@ -57,7 +57,7 @@ class TubeIndex:
         return rows, self.segs[pos]  # duplicates are harmless for "any distance <= r"
 
     def free_points(self, points: np.ndarray) -> np.ndarray:
-        """True for points at distance more than ``radius`` from every segment."""
+        """Return True for points at distance more than ``radius`` from every segment."""
         p = np.asarray(points, float).reshape(-1, 3)
         rows, segs = self._candidates(p, p)
         d = point_segment_distances(p[rows], self.start[segs], self.end[segs])
@@ -66,7 +66,7 @@ class TubeIndex:
         return free
 
     def free_segments(self, starts: np.ndarray, ends: np.ndarray) -> np.ndarray:
-        """True for segments that stay farther than ``radius`` from the curve.
+        """Return True for segments that stay farther than ``radius`` from the curve.
 
         Short segments (the edges of a grid) are first screened by a dense occupancy
         mask: a segment of length ``L`` whose start lies in a cell farther than
@@ -86,15 +86,15 @@ class TubeIndex:
         return free
 
     def free_segments_indexed(self, points: np.ndarray, tails, heads) -> np.ndarray:
-        """``free_segments(points[tails], points[heads])`` for many segments between few
-        points (the edges of a graph), with the screening done once per point.
+        """Compute ``free_segments(points[tails], points[heads])``, screening once per point.
 
-        Points are put into cells of size ``h`` (about the segments' length). A segment
-        whose end cells differ by at most one along each axis is shorter than
-        ``L = 2 sqrt(3) h``, and each of its points is within ``L / 2`` of an end. So it
-        is free when both ends are farther than ``radius + sqrt(3) h`` from the curve
-        (one ``free_points`` query per point, of a tube grown by that much); the rest are
-        screened once more with their real maximal length, then get exact distances.
+        This is for many segments between few points (the edges of a graph). Points are put
+        into cells of size ``h`` (about the segments' length). A segment whose end cells
+        differ by at most one along each axis is shorter than ``L = 2 sqrt(3) h``, and each
+        of its points is within ``L / 2`` of an end. So it is free when both ends are
+        farther than ``radius + sqrt(3) h`` from the curve (one ``free_points`` query per
+        point, of a tube grown by that much); the rest are screened once more with their
+        real maximal length, then get exact distances.
 
         Examples
         --------
@@ -162,8 +162,10 @@ class TubeIndex:
         return ~near & (length2 <= cap * cap)
 
     def _mask(self, cap: float):
-        """Cells (size h) whose centre is within radius + cap + h*sqrt(3)/2 of the curve:
-        every point of an unmarked cell is farther than radius + cap from it."""
+        """Mark the cells (size h) whose centre is within radius + cap + h*sqrt(3)/2 of the curve.
+
+        Every point of an unmarked cell is farther than radius + cap from it.
+        """
         key = round(cap, 12)
         cached = getattr(self, "_masks", {})
         if key in cached:

@@ -51,7 +51,7 @@ def wirtinger_relator_signs(D) -> list[list[tuple[int, int]]]:
 
 
 def wirtinger_presentation(D) -> Presentation:
-    """The Wirtinger presentation ``<x1..xn | one relator per crossing>`` of a diagram."""
+    """Return the Wirtinger presentation ``<x1..xn | one relator per crossing>`` of a diagram."""
     rels = []
     for ring in wirtinger_relator_signs(D):
         rels.append(Word.product(_g(int(D.arc_of_piece[p]) + 1, s) for p, s in ring))
@@ -64,8 +64,11 @@ def _meridian(D, p: int) -> Word:
 
 
 def _block_proof(items, tail: Consequence = _EMPTY_PROOF) -> Consequence:
-    """Proof of ``prod(items)`` from proofs of its blocks (``("b", word, proof, sign)``),
-    when the product of the plain words (``("w", word)``) is proven trivial by ``tail``."""
+    """Prove ``prod(items)`` from proofs of its blocks (``("b", word, proof, sign)``).
+
+    Valid when the product of the plain words (``("w", word)``) is proven trivial by
+    ``tail``.
+    """
     factors, prefix = [], Word()
     for it in items:
         if it[0] == "w":
@@ -77,8 +80,10 @@ def _block_proof(items, tail: Consequence = _EMPTY_PROOF) -> Consequence:
 
 
 def _solve_block(items, j: int, tail: Consequence) -> Consequence:
-    """Proof of block ``j`` when the whole product is freely trivial and the others and
-    the plain product (``tail``) are proven."""
+    """Prove block ``j`` from the proofs of the others and of the plain product (``tail``).
+
+    Valid when the whole product is freely trivial.
+    """
     before = _block_proof(items[:j])
     prefix = Word.product(it[1] for it in items[:j] if it[0] == "w")
     rest = _block_proof([("w", prefix)] + items[j + 1:], tail)
@@ -88,7 +93,7 @@ def _solve_block(items, j: int, tail: Consequence) -> Consequence:
 
 
 def dehn_to_wirtinger(D, dehn: Presentation, wirt: Presentation | None = None) -> Isomorphism:
-    """The isomorphism Dehn -> Wirtinger with explicit proofs (see the module text)."""
+    """Return the isomorphism Dehn -> Wirtinger with explicit proofs (see the module text)."""
     wirt = wirt or wirtinger_presentation(D)
     arc = [int(a) + 1 for a in D.arc_of_piece]
     n_faces, P = D.n_faces, len(arc)

@@ -34,13 +34,16 @@ _CLEAR_CELLS = 1 << 22      # cells of the strand-free mask (at most)
 
 
 class SegmentWords:
-    """Mixin: ``segment_words`` for a space with ``frame`` and ``diagram`` (and
-    ``free_segments_indexed`` when its tubes are a :class:`~topo.knots.tubes.TubeIndex`
-    ``_tube`` in the diagram frame)."""
+    """Mixin: ``segment_words`` for a space with ``frame`` and ``diagram``.
+
+    Also ``free_segments_indexed`` when its tubes are a :class:`~topo.knots.tubes.TubeIndex`
+    ``_tube`` in the diagram frame.
+    """
 
     def free_segments_indexed(self, points, tails, heads) -> np.ndarray:
-        """``free_segments(points[tails], points[heads])``, screened once per point
-        (:meth:`topo.knots.tubes.TubeIndex.free_segments_indexed`).
+        """Compute ``free_segments(points[tails], points[heads])``, screened once per point.
+
+        See :meth:`topo.knots.tubes.TubeIndex.free_segments_indexed`.
 
         Examples
         --------
@@ -91,15 +94,15 @@ class SegmentWords:
 
     def segment_words_indexed(self, points, tails, heads, chunk: int = 1_000_000
                               ) -> tuple[np.ndarray, np.ndarray]:
-        """``segment_words(points[tails], points[heads])``, for many segments between few
-        points (the edges of a graph): equal to it, letter for letter.
+        """Compute ``segment_words(points[tails], points[heads])``, letter for letter.
 
-        The end point states (face, side of its surface) are computed once per point;
-        a segment whose projection provably meets no strand's bounding box (a mask of
-        cells around the projected strands) gets its letter from its end states alone,
-        exactly as :func:`segment_letters` would (its projection stays in one face);
-        the others go through :func:`segment_letters`, with their candidate pairs read
-        from the same cells (:class:`_StrandCells`) when they are short.
+        This is for many segments between few points (the edges of a graph). The end point
+        states (face, side of its surface) are computed once per point; a segment whose
+        projection provably meets no strand's bounding box (a mask of cells around the
+        projected strands) gets its letter from its end states alone, exactly as
+        :func:`segment_letters` would (its projection stays in one face); the others go
+        through :func:`segment_letters`, with their candidate pairs read from the same cells
+        (:class:`_StrandCells`) when they are short.
 
         Examples
         --------
@@ -212,9 +215,11 @@ class _StrandCells:
         self.painted = np.diff(self.cell_ptr) > 0
 
     def clear(self, t: np.ndarray, h: np.ndarray, chunk: int = 1 << 18) -> np.ndarray:
-        """Segments whose end cells are adjacent and whose cells meet no strand box
-        (sets :attr:`short`: the end cells are adjacent). Chunked: small temporaries
-        are recycled by the allocator instead of faulting in fresh pages."""
+        """Return the segments whose end cells are adjacent and whose cells meet no strand box.
+
+        Sets :attr:`short` (the end cells are adjacent). Chunked: small temporaries are
+        recycled by the allocator instead of faulting in fresh pages.
+        """
         ok = np.empty(len(t), bool)
         short = np.empty(len(t), bool)
         for k in range(0, len(t), chunk):
@@ -237,9 +242,12 @@ class _StrandCells:
         return ok, short
 
     def pairs(self, xy_a: np.ndarray, xy_b: np.ndarray, ta: np.ndarray, tb: np.ndarray):
-        """Candidate pairs ``(row, strand)`` of short segments ``ta[row] -> tb[row]``
-        (point indices; end coordinates ``xy_a``, ``xy_b``): exactly the pairs whose
-        closed boxes overlap, as :func:`~topo.knots.crossings.candidate_pairs` finds them."""
+        """Return the candidate pairs ``(row, strand)`` of short segments ``ta[row] -> tb[row]``.
+
+        The rows are point indices, with end coordinates ``xy_a``, ``xy_b``. These are
+        exactly the pairs whose closed boxes overlap, as
+        :func:`~topo.knots.crossings.candidate_pairs` finds them.
+        """
         W = int(self.shape[1])
         qa = np.c_[np.minimum(self.cx[ta], self.cx[tb]), np.minimum(self.cy[ta], self.cy[tb])]
         qb = np.c_[np.maximum(self.cx[ta], self.cx[tb]), np.maximum(self.cy[ta], self.cy[tb])]
@@ -326,8 +334,10 @@ def segment_letters(D, a: np.ndarray, b: np.ndarray, ends=None, pairs=None
 
 
 def _crossing_ties(D, a, b, qi, sj, t, denom, piece):
-    """Apply the tie rule (module docstring) to the events ``(qi, sj)`` of
-    :func:`segment_letters`: returns their parameters, a secondary order key and pieces.
+    """Apply the tie rule (module docstring) to the events ``(qi, sj)``.
+
+    The events are those of :func:`segment_letters`; returns their parameters, a secondary
+    order key and pieces.
 
     Segment ``q`` (direction ``r``) passing through crossing ``c`` is pushed by ``-d *
     perp(r)`` (``perp`` = quarter turn to the left, ``d -> 0+``). On strand segment ``s`` of
