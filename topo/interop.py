@@ -30,8 +30,9 @@ from __future__ import annotations
 import ast
 import csv
 import io
+from collections.abc import Sequence
 from pathlib import Path
-from typing import Any, Sequence, Union
+from typing import Any
 
 import numpy as np
 
@@ -43,11 +44,11 @@ from .knots.complement import LinkComplement
 __all__ = ["link_from_points", "link_from_pd", "polygons_from_pd", "read_polygons_csv",
            "save_path", "load_path"]
 
-PathLike = Union[str, Path]
+PathLike = str | Path
 
 
-def link_from_points(points: Union[PathLike, np.ndarray, Sequence], **options):
-    """The complement of closed 3-D polygons given as points (arrays or a CSV file).
+def link_from_points(points: PathLike | np.ndarray | Sequence, **options):
+    """Build the complement of closed 3-D polygons given as points (arrays or a CSV file).
 
     Parameters
     ----------
@@ -78,8 +79,8 @@ def link_from_points(points: Union[PathLike, np.ndarray, Sequence], **options):
                                          for i, c in enumerate(components)], **options)
 
 
-def read_polygons_csv(source: Union[PathLike, io.TextIOBase]) -> list[np.ndarray]:
-    """Closed polygons from CSV: columns ``x, y, z`` and optionally ``component``.
+def read_polygons_csv(source: PathLike | io.TextIOBase) -> list[np.ndarray]:
+    """Read closed polygons from CSV: columns ``x, y, z`` and optionally ``component``.
 
     Rows of one component are consecutive vertices; without a ``component`` column the
     file holds one polygon. A header row is required.
@@ -112,7 +113,7 @@ def read_polygons_csv(source: Union[PathLike, io.TextIOBase]) -> list[np.ndarray
 
 
 def polygons_from_pd(pd: Any, height: float = 0.3, size: float = 8.0) -> list[np.ndarray]:
-    """Closed 3-D polygons whose z-projection is the diagram of a PD code.
+    """Build closed 3-D polygons whose z-projection is the diagram of a PD code.
 
     Parameters
     ----------
@@ -161,7 +162,7 @@ def polygons_from_pd(pd: Any, height: float = 0.3, size: float = 8.0) -> list[np
 
 
 def link_from_pd(pd: Any, height: float = 0.3, size: float = 8.0, **options):
-    """The complement of the knot or link of a PD code (see :func:`polygons_from_pd`).
+    """Build the complement of the knot or link of a PD code (see :func:`polygons_from_pd`).
 
     Raises
     ------

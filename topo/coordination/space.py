@@ -61,7 +61,7 @@ __all__ = ["CoordinationSpace", "piece_name"]
 
 
 def piece_name(m: int, p: int, sigma: tuple[str, ...], n_robots: int) -> str:
-    """Generator name of U_{m,p/sigma}: ``u12``, ``u13+``, ``u14pm`` (``u1_10`` for N >= 10).
+    """Name the generator of U_{m,p/sigma}: ``u12``, ``u13+``, ``u14pm`` (``u1_10`` for N >= 10).
 
     One sign is written as a trailing ``+``/``-`` (which the parser accepts); two or more
     as ``p``/``m`` letters, since a name may end in only one ``+`` or ``-``.
@@ -118,7 +118,7 @@ class CoordinationSpace(SpaceBase):
                 pieces.append((m, p, tuple(sigma)))
         names = tuple(piece_name(m, p, s, n) for m, p, s in pieces)
         index = {name: i + 1 for i, name in enumerate(names)}
-        for i, (m, p, s) in enumerate(pieces):      # aliases u13p / u13m for u13+ / u13-
+        for i, (_m, _p, s) in enumerate(pieces):    # aliases u13p / u13m for u13+ / u13-
             if len(s) == 1:
                 index.setdefault(names[i][:-1] + ("p" if s[0] == "+" else "m"), i + 1)
         if n == 3:
@@ -156,7 +156,7 @@ class CoordinationSpace(SpaceBase):
         return tuple(combinations(range(1, self._n + 1), 2))
 
     def generator(self, name: str) -> Word:
-        """The one-letter word of a generator name or alias.
+        """Return the one-letter word of a generator name or alias.
 
         Aliases: ``u13p``/``u13m`` for ``u13+``/``u13-``; for N = 3 the paper's letters
         ``a = u12``, ``b = u13+^-1``, ``c = u13-``, ``d = u23`` (the table under which the
@@ -248,11 +248,11 @@ class CoordinationSpace(SpaceBase):
             k, d0, d1, sden = k[below], d0[below], d1[below], sden[below]
             positive = d0 < 0
             bits = np.zeros(len(k), np.int64)
-            for l in range(i + 1, j):
-                f0 = x0[k, l] - x0[k, i]
-                f1 = x1[k, l] - x1[k, i]
-                side = (d0 * f1 - d1 * f0) * sden           # sign of x_l - x_m at t*
-                g = vx[k, l] - vx[k, j]                     # robot l's speed relative to p
+            for r in range(i + 1, j):
+                f0 = x0[k, r] - x0[k, i]
+                f1 = x1[k, r] - x1[k, i]
+                side = (d0 * f1 - d1 * f0) * sden           # sign of x_r - x_m at t*
+                g = vx[k, r] - vx[k, j]                     # robot r's speed relative to p
                 right = (side > 0) | ((side == 0) & np.where(positive, g <= 0, g >= 0))
                 bits = 2 * bits + (~right)
             gen = base + bits + 1
@@ -262,11 +262,11 @@ class CoordinationSpace(SpaceBase):
                           -vp, np.where(positive, -p, p)))
         if not parts:
             return np.zeros(len(a) + 1, np.int64), np.zeros(0, np.int64)
-        cols = [np.concatenate(c) for c in zip(*parts)]
+        cols = [np.concatenate(c) for c in zip(*parts, strict=True)]
         return build_csr(len(a), cols[0], cols[1], cols[2:])
 
     def word(self, path) -> Word:
-        """The freely reduced word of a joint polyline of shape (T, N, 2).
+        """Return the freely reduced word of a joint polyline of shape (T, N, 2).
 
         Raises
         ------

@@ -37,6 +37,10 @@ from fpgroups.proofs import Consequence, Factor
 __all__ = ["wirtinger_presentation", "dehn_to_wirtinger", "wirtinger_relator_signs"]
 
 
+#: the empty proof (of the empty product); Consequence is frozen, so one instance serves
+_EMPTY_PROOF = Consequence()
+
+
 def _g(i: int, e: int = 1) -> Word:
     return Word._from_reduced((e * i,)) if i else Word()
 
@@ -47,7 +51,7 @@ def wirtinger_relator_signs(D) -> list[list[tuple[int, int]]]:
 
 
 def wirtinger_presentation(D) -> Presentation:
-    """The Wirtinger presentation ``<x1..xn | one relator per crossing>`` of a diagram."""
+    """Return the Wirtinger presentation ``<x1..xn | one relator per crossing>`` of a diagram."""
     rels = []
     for ring in wirtinger_relator_signs(D):
         rels.append(Word.product(_g(int(D.arc_of_piece[p]) + 1, s) for p, s in ring))
@@ -59,9 +63,12 @@ def _meridian(D, p: int) -> Word:
     return _g(int(D.right_face[p]), -1) * _g(int(D.left_face[p]))
 
 
-def _block_proof(items, tail: Consequence = Consequence()) -> Consequence:
-    """Proof of ``prod(items)`` from proofs of its blocks (``("b", word, proof, sign)``),
-    when the product of the plain words (``("w", word)``) is proven trivial by ``tail``."""
+def _block_proof(items, tail: Consequence = _EMPTY_PROOF) -> Consequence:
+    """Prove ``prod(items)`` from proofs of its blocks (``("b", word, proof, sign)``).
+
+    Valid when the product of the plain words (``("w", word)``) is proven trivial by
+    ``tail``.
+    """
     factors, prefix = [], Word()
     for it in items:
         if it[0] == "w":
@@ -73,8 +80,10 @@ def _block_proof(items, tail: Consequence = Consequence()) -> Consequence:
 
 
 def _solve_block(items, j: int, tail: Consequence) -> Consequence:
-    """Proof of block ``j`` when the whole product is freely trivial and the others and
-    the plain product (``tail``) are proven."""
+    """Prove block ``j`` from the proofs of the others and of the plain product (``tail``).
+
+    Valid when the whole product is freely trivial.
+    """
     before = _block_proof(items[:j])
     prefix = Word.product(it[1] for it in items[:j] if it[0] == "w")
     rest = _block_proof([("w", prefix)] + items[j + 1:], tail)
@@ -84,7 +93,7 @@ def _solve_block(items, j: int, tail: Consequence) -> Consequence:
 
 
 def dehn_to_wirtinger(D, dehn: Presentation, wirt: Presentation | None = None) -> Isomorphism:
-    """The isomorphism Dehn -> Wirtinger with explicit proofs (see the module text)."""
+    """Return the isomorphism Dehn -> Wirtinger with explicit proofs (see the module text)."""
     wirt = wirt or wirtinger_presentation(D)
     arc = [int(a) + 1 for a in D.arc_of_piece]
     n_faces, P = D.n_faces, len(arc)
@@ -167,7 +176,7 @@ def dehn_to_wirtinger(D, dehn: Presentation, wirt: Presentation | None = None) -
                                      ("w", xo.inverse()), ("b", w_of(p2), w_proof[p2], -1),
                                      ("w", q3.inverse())]))
     bwd_rel = []
-    for c, ring in enumerate(rings):
+    for _c, ring in enumerate(rings):
         items = []
         for p, s in ring:
             m, blk = _meridian(D, p), ("b", None, d_proof[p], None)
