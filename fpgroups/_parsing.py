@@ -265,7 +265,7 @@ class _WordParser:
                                       self.t.text, pos, token)
 
     def letters(self, runs: _Runs) -> tuple[int, ...]:
-        """The letters of a parsed value, refused when longer than the limit."""
+        """Return the letters of a parsed value, refused when longer than the limit."""
         self._bound(runs.length)
         return runs.expand()
 

@@ -117,11 +117,11 @@ class Runner(ABC):
         """Do one unit of work (resumable if it raises :class:`OutOfBudget`)."""
 
     def _bound(self) -> str | None:
-        """The name of the runner's own bound when it is reached, else None."""
+        """Return the name of the runner's own bound when it is reached, else None."""
         return None
 
     def _after_run(self) -> None:  # noqa: B027 (an optional hook, empty by default)
-        """Called at the end of every run (bookkeeping)."""
+        """Do the bookkeeping at the end of every run (a hook; nothing by default)."""
 
     # -- the contract ----------------------------------------------------------------------
     @property
@@ -195,7 +195,7 @@ class Runner(ABC):
 
     # -- helpers for subclasses ------------------------------------------------------------
     def _budget_spent(self) -> str | None:
-        """'steps' or 'time' when this run's budget has run out, else None."""
+        """Return 'steps' or 'time' when this run's budget has run out, else None."""
         if self._step_limit is not None and self.steps >= self._step_limit:
             return "steps"
         if self._deadline is not None and time.perf_counter() >= self._deadline:
@@ -209,11 +209,11 @@ class Runner(ABC):
             raise OutOfBudget(reason)
 
     def _steps_left(self) -> int | None:
-        """Steps this run may still take (None: unbounded)."""
+        """Return the steps this run may still take (None: unbounded)."""
         return None if self._step_limit is None else max(0, self._step_limit - self.steps)
 
     def _seconds_left(self) -> float | None:
-        """Seconds this run may still take (None: unbounded)."""
+        """Return the seconds this run may still take (None: unbounded)."""
         return None if self._deadline is None else self._deadline - time.perf_counter()
 
 
@@ -237,7 +237,7 @@ def check_on_budget(on_budget: object) -> None:
 
 
 def budget_exceeded(message: str, partial: object, budget: str) -> BudgetExceededError:
-    """A :class:`~fpgroups.errors.BudgetExceededError` carrying the partial result.
+    """Return a :class:`~fpgroups.errors.BudgetExceededError` carrying the partial result.
 
     Attributes set on the error: ``partial`` (what the procedure had when it stopped, the
     result ``on_budget='return'`` would have returned) and ``budget`` (which bound ran

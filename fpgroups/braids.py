@@ -73,7 +73,9 @@ def artin_action(braid: Sequence[int], n: int) -> tuple[Word, ...]:
 
 
 def braid_is_trivial(braid: Sequence[int], n: int) -> bool:
-    """Exact: is the braid word the identity of B_n? (Artin's representation is faithful.)
+    """Decide exactly whether the braid word is the identity of B_n.
+
+    Exact because Artin's representation is faithful.
 
     Raises
     ------
@@ -89,7 +91,7 @@ def braid_is_trivial(braid: Sequence[int], n: int) -> bool:
 
 
 def braid_permutation(braid: Sequence[int], n: int) -> tuple[int, ...]:
-    """The permutation of strand positions (0-based; the identity for pure braids).
+    """Return the permutation of strand positions (0-based; the identity for pure braids).
 
     Entry ``i`` is the strand (by its starting position) that ends at position ``i``.
 
@@ -137,7 +139,7 @@ def _is_int(x) -> bool:
 
 
 def _braid_letters(braid: Sequence[int], n: int) -> list[int]:
-    """The letters as ints, checked against ``n`` strands (raises InvalidWordError)."""
+    """Return the letters as ints, checked against ``n`` strands (raises InvalidWordError)."""
     if not _is_int(n) or n < 1:
         raise InvalidWordError(f"the number of strands must be an integer >= 1, got {n!r}")
     out = []

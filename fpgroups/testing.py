@@ -196,7 +196,7 @@ def random_presentations(draw, max_generators: int = 4, max_relators: int = 4,
 @st.composite
 def tietze_chains(draw, P: Presentation | st.SearchStrategy, max_moves: int = 6,
                   min_moves: int = 0) -> tuple[Presentation, Isomorphism]:
-    """A presentation ``Q`` reached from ``P`` by random Tietze moves, with ``iso: P -> Q``.
+    """Draw a presentation ``Q`` reached from ``P`` by random Tietze moves, with ``iso: P -> Q``.
 
     The moves are those of :mod:`fpgroups.tietze`: add a consequence of the relators
     (with its explicit proof), add a conjugate of a relator and remove one of the two,
@@ -241,7 +241,7 @@ def tietze_chains(draw, P: Presentation | st.SearchStrategy, max_moves: int = 6,
 @st.composite
 def trivial_words(draw, P: Presentation, max_factors: int = 4,
                   max_conjugator_length: int = 6) -> tuple[Word, Consequence]:
-    """A word trivial in ``P`` with its proof: a product of conjugates of relators.
+    """Draw a word trivial in ``P`` with its proof: a product of conjugates of relators.
 
     Parameters
     ----------
@@ -467,7 +467,10 @@ def _verified(iso: Isomorphism, P, Q, how: str, solver) -> Isomorphism:
 
 
 def _invariant_difference(P: Presentation, Q: Presentation) -> tuple[str, list[str]]:
-    """The first invariant that differs (as text, '' if none), and the names of those that agree."""
+    """Return the first invariant that differs (as text, '' if none).
+
+    With it come the names of the invariants that agree.
+    """
     agreed = []
     ap, aq = abelian_invariants(P), abelian_invariants(Q)
     if ap != aq:

@@ -16,7 +16,8 @@ import importlib
 import json
 import pkgutil
 import sys
-from typing import Any, Callable, Optional
+from collections.abc import Callable
+from typing import Any
 
 from .. import examples
 from ..errors import FPGroupsError, UnreadableInputError
@@ -39,7 +40,7 @@ def _command_modules():
 
 
 def build_parser() -> argparse.ArgumentParser:
-    """The argument parser with every discovered subcommand."""
+    """Build the argument parser with every discovered subcommand."""
     parser = argparse.ArgumentParser(
         prog="fpgroups",
         description="Finitely presented groups: parse, simplify, identify, solve word problems.",
@@ -68,13 +69,13 @@ def emit(args, data: dict, text: str) -> None:
 
 
 def load_presentation(text: str):
-    """A presentation from any of the command line's forms (see :data:`PRESENTATION_HELP`).
+    r"""Read a presentation from any of the command line's forms (see :data:`PRESENTATION_HELP`).
 
     Examples
     --------
     >>> load_presentation("Z2").generators
     ('a', 'b')
-    >>> str(load_presentation("Generators:\\n   a,b\\nRelators:\\n   abAB"))
+    >>> str(load_presentation("Generators:\n   a,b\nRelators:\n   abAB"))
     '<a, b | a b a^-1 b^-1>'
 
     Raises
@@ -110,9 +111,9 @@ def main(argv: list[str] | None = None) -> int:
     return run_command(args._run, args, prog="fpgroups")
 
 
-def run_command(run: Callable[[Any], Optional[int]], args: argparse.Namespace, *,
+def run_command(run: Callable[[Any], int | None], args: argparse.Namespace, *,
                 prog: str) -> int:
-    """Run one subcommand as both command lines do (``fpgroups`` and ``hplan``).
+    r"""Run one subcommand as both command lines do (``fpgroups`` and ``hplan``).
 
     Parameters
     ----------
@@ -134,7 +135,7 @@ def run_command(run: Callable[[Any], Optional[int]], args: argparse.Namespace, *
     --------
     >>> import contextlib
     >>> def bad(args):
-    ...     raise FPGroupsError("no such thing\\nsecond line")
+    ...     raise FPGroupsError("no such thing\nsecond line")
     >>> with contextlib.redirect_stderr(sys.stdout):
     ...     run_command(bad, argparse.Namespace(command="show"), prog="demo")
     demo show: error: no such thing

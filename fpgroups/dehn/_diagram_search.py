@@ -1,7 +1,8 @@
-"""The search of :func:`~fpgroups.dehn.check_dehn` (:class:`DehnSearch`, a runner): trivial
-words as boundaries of van Kampen diagrams glued one relator at a time, commutators of
-powers of commuting pairs, and cyclic words with trivial abelianization proven trivial by
-rewriting.
+"""The search of :func:`~fpgroups.dehn.check_dehn` (:class:`DehnSearch`, a runner).
+
+Its trivial words are boundaries of van Kampen diagrams glued one relator at a time,
+commutators of powers of commuting pairs, and cyclic words with trivial abelianization
+proven trivial by rewriting.
 """
 
 from __future__ import annotations
@@ -27,7 +28,7 @@ class _Node:
 
     word: Word
     proof: Consequence | None = None          # set for relators; else built from parent
-    parent: "_Node | None" = None
+    parent: _Node | None = None
     rotation: int = 0
     factor: Factor | None = None
     glued: Word = Word()
@@ -207,8 +208,11 @@ class DehnSearch(Runner):
         return self._out_of_budget()
 
     def test(self, word: Word, proof_of, kind: str = "conjugates") -> None:
-        """Try a trivial word; ``proof_of()`` builds its proof when it is a counterexample
-        (None for ``kind='rewriting'``: then ``self.system`` is the proof)."""
+        """Try a trivial word.
+
+        ``proof_of()`` builds its proof when it is a counterexample (None for
+        ``kind='rewriting'``: then ``self.system`` is the proof).
+        """
         self.candidates += 1
         self.steps += 1
         out = self.solver._reduce(word)
@@ -233,9 +237,11 @@ class DehnSearch(Runner):
             self.test(*item)
 
     def _diagram_candidates(self):
-        """Every candidate of strategies 1-2 in order, as ``(word, proof_of)``: one
-        generator holds the whole search's position, so a budget can stop it between any
-        two candidates and the next run go on from there."""
+        """Yield every candidate of strategies 1-2 in order, as ``(word, proof_of)``.
+
+        One generator holds the whole search's position, so a budget can stop it between
+        any two candidates and the next run go on from there.
+        """
         for i, r in enumerate(self.P.relators):
             u, core = r.cyclic_decomposition()
             if not core:
@@ -300,8 +306,11 @@ class DehnSearch(Runner):
                 yield from self.powers(u, v, proof)
 
     def powers(self, u: Word, v: Word, proof: Consequence):
-        """``[u^m, v^n]`` with proofs from ``[xy, z] = y^-1 [x,z] y [y,z]`` and
-        ``[x, yz] = [x,z] z^-1 [x,y] z``, as ``(word, proof_of)``."""
+        """Yield the commutators ``[u^m, v^n]`` with their proofs, as ``(word, proof_of)``.
+
+        The proofs come from ``[xy, z] = y^-1 [x,z] y [y,z]`` and
+        ``[x, yz] = [x,z] z^-1 [x,y] z``.
+        """
         limit = 4 * self.max_length
         col = [proof]                      # col[m-1] proves [u^m, v]
         for m in range(1, 5):
@@ -320,10 +329,13 @@ class DehnSearch(Runner):
 
     # -- strategy 3: enumeration of trivial words -----------------------------------------
     def _enumeration_step(self) -> None:
-        """Enumerate cyclically reduced words up to cyclic permutation and inversion,
+        """Test the next length of cyclic words with trivial abelianization image.
+
+        Enumerate cyclically reduced words up to cyclic permutation and inversion,
         shortest first, whose abelianization image is 0; keep those a rewriting system
         (Knuth-Bendix under the ordering search) rewrites to 1, and test them. One
-        length per step; a budget suspends the length's walk and the next run resumes it."""
+        length per step; a budget suspends the length's walk and the next run resumes it.
+        """
         info = self.enumeration
         if self._enum is None:
             self._start_enumeration()
@@ -361,8 +373,11 @@ class DehnSearch(Runner):
             self.next_phase()   # a linear counterexample: one length more at most
 
     def _start_enumeration(self) -> None:
-        """The triviality oracle: a confluent system from the ordering search (a small
-        part of the time left), else the rules of a completion bounded in steps."""
+        """Set up the triviality oracle of the enumeration.
+
+        The oracle is a confluent system from the ordering search (a small part of the
+        time left), else the rules of a completion bounded in steps.
+        """
         info = self.enumeration
         self.stopped = ""
         left = self._seconds_left()

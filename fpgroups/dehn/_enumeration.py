@@ -1,5 +1,6 @@
-"""Enumeration of cyclic words with trivial abelianization image, proven trivial by rewriting
-(the third strategy of :func:`~fpgroups.dehn.check_dehn`).
+"""Enumeration of cyclic words with trivial abelianization image, proven trivial by rewriting.
+
+This is the third strategy of :func:`~fpgroups.dehn.check_dehn`.
 """
 
 from __future__ import annotations
@@ -9,9 +10,12 @@ from ..words import Word
 
 
 class _TrivialWords:
-    """Cyclically reduced words, one per class under cyclic permutation and inversion,
-    with exponent sums in the relators' lattice (trivial abelianization image), that a
-    rewriting system (whose rules hold in P) rewrites to 1."""
+    """Cyclically reduced words that a rewriting system rewrites to 1.
+
+    One word per class under cyclic permutation and inversion, with exponent sums in the
+    relators' lattice (trivial abelianization image); the rules of the rewriting system
+    hold in P.
+    """
 
     def __init__(self, P: Presentation, system):
         n = P.n_generators
@@ -26,8 +30,10 @@ class _TrivialWords:
         self.abelian_zero = 0
 
     def of_length(self, length: int):
-        """The words of one length: yields None every 1024 nodes of the enumeration tree
-        (so the caller can check its budget and resume later), then the words found.
+        """Yield the words of one length, with None every 1024 nodes of the tree.
+
+        The Nones let the caller check its budget and resume later; then come the words
+        found.
 
         The tree is walked depth first with an explicit stack, so the walk is a plain
         generator that a budget can suspend and the next run resume; lengths are short
@@ -90,7 +96,7 @@ class _TrivialWords:
 
     @staticmethod
     def _canonical(word: list[int]) -> bool:
-        """True when ``word`` is the least rotation of itself and of its inverse."""
+        """Return True when ``word`` is the least rotation of itself and of its inverse."""
         r = bytes(_rank(x) for x in word)
         inv = bytes(_rank(-x) for x in reversed(word))
         n = len(r)
@@ -106,7 +112,7 @@ class _TrivialWords:
             if rem:
                 return False
             if q:
-                v = [a - q * b for a, b in zip(v, row)]
+                v = [a - q * b for a, b in zip(v, row, strict=True)]
         return not any(v)
 
 
@@ -128,7 +134,7 @@ def _echelon(rows: list[list[int]]) -> list[list[int]]:
             nxt = [pivot]
             for r in with_j[1:]:
                 q = r[j] // pivot[j]
-                r = [a - q * b for a, b in zip(r, pivot)]
+                r = [a - q * b for a, b in zip(r, pivot, strict=True)]
                 if r[j]:
                     nxt.append(r)
                 elif any(r):

@@ -253,7 +253,7 @@ def check_dehn(P: Presentation, max_length: int = 12, max_seconds: float = 5.0,
 
 
 def _unknown(P: Presentation, search: DehnSearch, stats: dict, max_length: int) -> DehnCheck:
-    """The verdict "nothing proven", saying how far the search went."""
+    """Return the verdict "nothing proven", saying how far the search went."""
     how = ("the diagram search was exhausted" if stats["exhausted"] else
            f"the search stopped ({stats['stopped']})")
     return DehnCheck(P, None,

@@ -61,9 +61,12 @@ _RHS = ""  # the trie key holding a rule's right side (no letter is the empty st
 
 
 class _OutOfTime(OutOfBudget):
-    """A long step ran out of the run's budget; ``word`` (equal to the input in the group,
-    its first ``irreducible`` letters irreducible) lets the step resume later; ``letters``
-    is how many letters were rewritten before it stopped (the work done)."""
+    """A long step ran out of the run's budget.
+
+    ``word`` (equal to the input in the group, its first ``irreducible`` letters
+    irreducible) lets the step resume later; ``letters`` is how many letters were
+    rewritten before it stopped (the work done).
+    """
 
     def __init__(self, word: str = "", irreducible: int = 0, reason: str = "time",
                  letters: int = 0):
@@ -267,8 +270,11 @@ class KnuthBendix(Runner):
 
     # -- completion ------------------------------------------------------------------------
     def _critical_pairs(self, lhs: str) -> Iterator[tuple[int, list]]:
-        """The overlaps of ``lhs`` with the processed rules, one position at a time, with
-        the number of rules examined (the rules do not change while this is pending)."""
+        """Yield the overlaps of ``lhs`` with the processed rules, one position at a time.
+
+        Each comes with the number of rules examined (the rules do not change while this
+        is pending).
+        """
         rules = self.rules
         rhs = rules[lhs]
         n = len(lhs)
@@ -318,8 +324,11 @@ class KnuthBendix(Runner):
         return word
 
     def _drain(self) -> None:
-        """Add the pending equations (shortest first) with interreduction; resumable: an
-        interrupted rewriting keeps its partial result, which is equal in the group."""
+        """Add the pending equations (shortest first) with interreduction.
+
+        Resumable: an interrupted rewriting keeps its partial result, which is equal in
+        the group.
+        """
         stack = self._pending
         key = self._key
         rules = self.rules
@@ -417,7 +426,7 @@ class KnuthBendix(Runner):
         self._by_last.setdefault(lhs[-1], {})[lhs] = None
 
     def inverse(self, s: str) -> str:
-        """The inverse of an internal word."""
+        """Return the inverse of an internal word."""
         return s.translate(self._inv)[::-1]
 
 

@@ -93,7 +93,7 @@ class OrderingSearch:
 
 
 def candidate_orderings(P: Presentation) -> Iterator[Ordering]:
-    """The orderings to try, most promising first (lazy; n! grows fast).
+    """Yield the orderings to try, most promising first (lazy; n! grows fast).
 
     Examples
     --------
@@ -188,8 +188,10 @@ def search_orderings(P: Presentation, budget: float = 2.0, *, processes: int = 1
 def search_jobs(jobs: Iterable[tuple[Presentation, Ordering]], budget: float = 2.0, *,
                 processes: int = 1, max_rules: int = 4000, quantum: float = 0.0005,
                 presentation: Presentation | None = None) -> OrderingSearch:
-    """Like :func:`search_orderings`, over (presentation, ordering) pairs of several
-    presentations at once (for instance a presentation and its simplification).
+    """Search orderings as :func:`search_orderings` does, for several presentations at once.
+
+    The candidates are (presentation, ordering) pairs, for instance of a presentation
+    and its simplification.
 
     The winning system's ``presentation`` says which presentation it is for; the
     result's ``presentation`` is that one (or ``presentation`` when nothing won).
@@ -367,7 +369,7 @@ class OrderingRace(Runner):
         self._pos += 1
 
     def system(self) -> RewritingSystem | None:
-        """The winner's confluent system (None while there is no winner)."""
+        """Return the winner's confluent system (None while there is no winner)."""
         return None if self.winner is None else RewritingSystem.from_runner(self.winner)
 
     def attempts(self) -> list[Attempt]:
@@ -381,9 +383,12 @@ def _label(P: Presentation, o: Ordering) -> str:
 
 
 def _parallel(jobs, budget, processes, max_rules, quantum):
-    """Fork workers over disjoint shares of the candidates; the winner is the success
-    with the least (round, job index), accepted once every other worker has finished that
-    round (or stopped): the same winner on every run, whichever worker is faster."""
+    """Fork workers over disjoint shares of the candidates.
+
+    The winner is the success with the least (round, job index), accepted once every
+    other worker has finished that round (or stopped): the same winner on every run,
+    whichever worker is faster.
+    """
     import pickle
     import select
     jobs = list(itertools.islice(jobs, 5000))
@@ -494,8 +499,10 @@ def _worker(jobs, worker, workers, max_rules, quantum, deadline, fd):
 
 
 def _system_from_table(P, table, ordering, elapsed):
-    """A system rebuilt from a worker's rules: confluence re-verified here (not trusted);
-    the rules come from our own completion of P in the worker, so they hold in P."""
+    """Rebuild a system from a worker's rules, re-verifying confluence here (not trusted).
+
+    The rules come from our own completion of P in the worker, so they hold in P.
+    """
     rules = [(tuple(index_letter(ord(c)) for c in lhs),
               tuple(index_letter(ord(c)) for c in rhs)) for lhs, rhs in table.items()]
     return RewritingSystem(P, rules, ordering, confluent=None, elapsed=elapsed,

@@ -55,7 +55,7 @@ _STOPPED_BY = {"time": "max_seconds", "predicate": "stop"}
 def knuth_bendix(P: Presentation, ordering: Any = None, *, max_rules: int | None = None,
                  max_seconds: float | None = 10.0, max_length: int | None = None,
                  stop: Callable[[KnuthBendix], bool] | None = None,
-                 progress: Any = None, on_budget: str = "return") -> "RewritingSystem":
+                 progress: Any = None, on_budget: str = "return") -> RewritingSystem:
     """Knuth-Bendix completion of a group presentation.
 
     Parameters
@@ -229,8 +229,11 @@ class RewritingSystem:
         self._rules_hold = _derived or _rules_hold(presentation, checked_rules)
 
     @classmethod
-    def from_runner(cls, kb: KnuthBendix) -> "RewritingSystem":
-        """The current system of a :class:`~fpgroups.rewriting.completion.KnuthBendix` runner."""
+    def from_runner(cls, kb: KnuthBendix) -> RewritingSystem:
+        """Return the current system of a Knuth-Bendix runner.
+
+        The runner is a :class:`~fpgroups.rewriting.completion.KnuthBendix`.
+        """
         self = object.__new__(cls)
         confluent = kb.confluent
         if confluent:
@@ -285,7 +288,7 @@ class RewritingSystem:
             raise AttributeError(f"RewritingSystem is immutable: cannot set {name!r}")
 
     def format_rules(self) -> list[str]:
-        """The rules as text in the presentation's generator names."""
+        """Return the rules as text in the presentation's generator names."""
         gens = self._P.generators
 
         def fmt(side):
@@ -300,7 +303,7 @@ class RewritingSystem:
         return [f"{fmt(lhs)} -> {fmt(rhs)}" for lhs, rhs in self.rules]
 
     def to_dict(self) -> dict:
-        """A JSON-friendly certificate: ordering, rules, confluence."""
+        """Return a JSON-friendly certificate: ordering, rules, confluence."""
         spec = getattr(self._ordering, "spec", None)
         return {"presentation": str(self._P),
                 "ordering": self._ordering.describe(self._P.generators)
@@ -316,7 +319,7 @@ class RewritingSystem:
 
     # -- rewriting -------------------------------------------------------------------------
     def normal_form(self, w: WordInput) -> Word:
-        """The irreducible word ``w`` rewrites to (canonical when ``confluent``)."""
+        """Return the irreducible word ``w`` rewrites to (canonical when ``confluent``)."""
         word = self._P.word(w)
         if not word:
             return word
@@ -324,15 +327,19 @@ class RewritingSystem:
         return Word._from_reduced(tuple(out))
 
     def is_identity(self, w: WordInput) -> bool | None:
-        """True if ``w`` rewrites to 1 (and the rules hold in P); False only when
-        confluent; else None."""
+        """Return True if ``w`` rewrites to 1 (and the rules hold in P).
+
+        False only when confluent; else None.
+        """
         if not self.normal_form(w):
             return True if self._rules_hold else None
         return False if self._confluent else None
 
     def equal(self, u: WordInput, v: WordInput) -> bool | None:
-        """True if equal normal forms (and the rules hold in P); False only when
-        confluent; else None."""
+        """Return True if equal normal forms (and the rules hold in P).
+
+        False only when confluent; else None.
+        """
         if self.normal_form(u) == self.normal_form(v):
             return True if self._rules_hold else None
         return False if self._confluent else None
@@ -429,7 +436,7 @@ class RewritingSystem:
                         for x in w) or "1"
 
     def count_irreducible(self) -> float:
-        """Number of irreducible words (``math.inf`` if infinite), counted on the automaton.
+        """Count the irreducible words (``math.inf`` if infinite) on the automaton.
 
         Every element has at least one irreducible representative, so this bounds the
         group's order from above; with a confluent system it is the order.
@@ -459,7 +466,7 @@ class RewritingSystem:
         return count[0]
 
     def size(self) -> float:
-        """The order of the group (``math.inf`` when infinite), from a confluent system.
+        """Return the order of the group (``math.inf`` when infinite), from a confluent system.
 
         Raises
         ------
@@ -478,7 +485,7 @@ class RewritingSystem:
         return self.count_irreducible()
 
     def normal_forms(self, max_length: int) -> Iterator[Word]:
-        """The irreducible words of length <= ``max_length``, shortlex by internal letters."""
+        """Yield the irreducible words of length <= ``max_length``, shortlex by internal letters."""
         goto, _, _, _ = self._get_automaton()
         m = self._m
         layer: list[tuple[int, tuple[int, ...]]] = [(0, ())]
@@ -495,7 +502,7 @@ class RewritingSystem:
 
 
 def _rules_hold(P: Presentation, rules) -> bool:
-    """True when each rule ``l -> r`` has ``l r^-1`` trivial or a conjugate of a relator."""
+    """Return True when each rule ``l -> r`` has ``l r^-1`` trivial or a relator's conjugate."""
     for lhs, rhs in rules:
         w = Word(list(lhs)) * Word(list(rhs)).inverse()
         if w and conjugacy_proof(P, w) is None:
