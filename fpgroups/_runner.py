@@ -61,8 +61,12 @@ from __future__ import annotations
 import time
 from abc import ABC, abstractmethod
 from collections.abc import Callable
+from typing import TypeVar
 
 from .errors import BudgetExceededError, InvalidArgumentError
+
+# the runner itself, so run_until's callbacks see its own type (a KnuthBendix, ...)
+_R = TypeVar("_R", bound="Runner")
 
 __all__ = ["Runner", "OutOfBudget", "check_on_budget", "budget_exceeded"]
 
@@ -141,9 +145,9 @@ class Runner(ABC):
         """Run for at most ``seconds`` of wall-clock time (then resumable)."""
         self.run_until(None, seconds)
 
-    def run_until(self, predicate: Callable[[Runner], bool] | None,
+    def run_until(self: _R, predicate: Callable[[_R], bool] | None,
                   max_seconds: float | None = None,
-                  progress: Callable[[Runner], None] | None = None, *,
+                  progress: Callable[[_R], None] | None = None, *,
                   max_steps: int | None = None) -> None:
         """Run until finished, ``predicate(self)`` is true, or a budget runs out.
 

@@ -16,6 +16,8 @@ c
 
 from __future__ import annotations
 
+from typing import Any
+
 __all__ = [
     "FPGroupsError",
     "ParseError",
@@ -177,7 +179,21 @@ class NotProvenError(SolverError):
 
 
 class BudgetExceededError(SolverError):
-    """A procedure ran out of its time, rule or length budget."""
+    """A procedure ran out of its time, rule or length budget.
+
+    Attributes
+    ----------
+    partial : object
+        What the procedure had when it stopped (the result ``on_budget='return'`` would
+        have returned); set where the error is made
+        (:func:`fpgroups._runner.budget_exceeded`).
+    budget : str
+        Which bound ran out, e.g. ``'max_seconds=0.5'``.
+    """
+
+    # declared, not defaulted: set on each instance where the error is made
+    partial: Any
+    budget: str
 
 
 class MissingExtraError(FPGroupsError, ImportError):

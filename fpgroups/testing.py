@@ -229,9 +229,8 @@ def tietze_chains(draw, P: Presentation | st.SearchStrategy, max_moves: int = 6,
     ----------
     Lyndon and Schupp, *Combinatorial Group Theory*, ch. II.2 (Tietze's theorem).
     """
-    if isinstance(P, st.SearchStrategy):
-        P = draw(P)
-    Q, iso = _moves.relabel(P)  # the identity, so that a chain of no moves is one too
+    start: Presentation = draw(P) if isinstance(P, st.SearchStrategy) else P
+    Q, iso = _moves.relabel(start)  # the identity, so that a chain of no moves is one too
     for _ in range(draw(st.integers(min_moves, max_moves), label="moves")):
         Q, step = _random_move(draw, Q, len(iso.steps))
         iso = iso.then(step)
@@ -471,7 +470,7 @@ def _invariant_difference(P: Presentation, Q: Presentation) -> tuple[str, list[s
 
     With it come the names of the invariants that agree.
     """
-    agreed = []
+    agreed: list[str] = []
     ap, aq = abelian_invariants(P), abelian_invariants(Q)
     if ap != aq:
         return f"abelian invariants {ap} of P and {aq} of Q differ", agreed

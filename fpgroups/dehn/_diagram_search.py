@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import heapq
 import time
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 from .._runner import OutOfBudget, Runner
@@ -20,6 +21,9 @@ from ..rewriting.system import RewritingSystem
 from ..words import Word
 from ._enumeration import _TrivialWords
 from .algorithm import DehnSolver, symmetrized_with_provenance
+
+# (word, proof, dehn_output, cyclic, proof_kind): what DehnSearch.best() returns
+_Counterexample = tuple[Word, Consequence | None, Word, bool, str]
 
 
 @dataclass
@@ -114,17 +118,17 @@ class DehnSearch(Runner):
         self.reached = 0
         self.exhausted = False
         self.stopped = ""
-        self.strong = None
-        self.weak = None
+        self.strong: _Counterexample | None = None   # cyclic Dehn reduction misses it
+        self.weak: _Counterexample | None = None     # only linear Dehn reduction misses it
         self.weak_at = 0
         self.start = time.monotonic()
-        self.system = None          # the rewriting system of the enumeration, if any
+        self.system: RewritingSystem | None = None  # the enumeration's rewriting system
         self._heap: list = []             # the diagram search's frontier
         self._counter = 0
         self._candidates = None           # the diagram search's position (a generator)
         self.enumeration: dict = {}
         self._enum: _TrivialWords | None = None
-        self._pass = None           # the enumeration of the current length, suspended
+        self._pass: Iterator[Word | None] | None = None  # the current length's walk
         self._length = 0
 
     # -- results ------------------------------------------------------------------------

@@ -112,7 +112,7 @@ def candidate_orderings(P: Presentation) -> Iterator[Ordering]:
         seen.add(o)
         return True
 
-    first = [ShortLex.default(n)]
+    first: list[Ordering] = [ShortLex.default(n)]
     if n:
         first += [Wreath.recursive(gens), Wreath.recursive(gens, gens[::-1]),
                   ShortLex.from_order(gens, gens[::-1])]
