@@ -43,7 +43,7 @@ class DiskRaySpace:
         s, e = np.asarray(s, float).reshape(-1, 2), np.asarray(e, float).reshape(-1, 2)
         m = s.shape[0]
         seg, par, let = [], [], []
-        for i, (x, y, r) in enumerate(self.disks):
+        for i, (x, y, _r) in enumerate(self.disks):
             rs, re = s[:, 0] >= x, e[:, 0] >= x
             change = rs != re
             dx = np.where(change, e[:, 0] - s[:, 0], 1.0)
@@ -74,7 +74,8 @@ def baseline_graph(graph, space):
     offsets, letters = space.segment_words(graph.positions[tails], graph.positions[heads])
     D = nx.DiGraph()
     D.add_nodes_from(range(graph.n_vertices))
-    for a, (u, v, w) in enumerate(zip(tails.tolist(), heads.tolist(), graph.weights.tolist())):
+    arcs = zip(tails.tolist(), heads.tolist(), graph.weights.tolist(), strict=True)
+    for a, (u, v, w) in enumerate(arcs):
         D.add_edge(u, v, weight=w, word=tuple(letters[offsets[a]:offsets[a + 1]].tolist()))
     return D
 
@@ -141,7 +142,7 @@ def baseline_robots(J, space, start, goal, k, key=None, astar=True):
         s, e = J.segments(moves)
         off, let = space.segment_words(s, e)
         hh = h(heads)
-        for a, (u, c) in enumerate(zip(heads.tolist(), wts.tolist())):
+        for a, (u, c) in enumerate(zip(heads.tolist(), wts.tolist(), strict=True)):
             w2 = free_reduce(w + tuple(let[off[a]:off[a + 1]].tolist()))
             s2 = (u, key(w2))
             g2 = g + c

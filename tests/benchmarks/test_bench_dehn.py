@@ -137,7 +137,7 @@ def test_scaling_against_free_reduction():
         s = SOLVERS[name]
         times = [best_of(s.normal_form, WORDS[(name, n)]) for n in SIZES]
         lines.append(f"{name}: " + ", ".join(f"{len(WORDS[(name, n)])} letters: {t * 1e3:.2f} ms"
-                                             for n, t in zip(SIZES, times))
+                                             for n, t in zip(SIZES, times, strict=True))
                      + f"; 10^5 / free = {times[-1] / base:.1f}x")
         assert times[-1] / base < 25
     print("\n".join(lines))

@@ -42,7 +42,7 @@ def test_bench_segment_words_grid(benchmark, n):
     off, let = benchmark(K.segment_words, s, e)
     assert len(off) == len(s) + 1 and len(let) > 0
     # a column of vertical edges through the central region spells u^-1 once in total
-    col = np.flatnonzero((np.abs(s[:, 0] - e[:, 0]) + np.abs(s[:, 1] - e[:, 1]) == 0))
+    col = np.flatnonzero(np.abs(s[:, 0] - e[:, 0]) + np.abs(s[:, 1] - e[:, 1]) == 0)
     assert np.all(np.diff(off)[col] <= 1)
 
 
@@ -109,6 +109,6 @@ def test_bench_knot_scenario(benchmark, name):
     benchmark.extra_info.update(build=build, search=search, dijkstra=floor)
     assert len(paths) == sc.k
     costs = [p.cost for p in paths]
-    assert all(b >= a - 1e-9 for a, b in zip(costs, costs[1:]))
+    assert all(b >= a - 1e-9 for a, b in zip(costs, costs[1:], strict=False))
     assert costs[0] >= dist[g] - 1e-9
     assert len({p.normal_form for p in paths}) == sc.k

@@ -18,7 +18,6 @@ import random
 import statistics
 import time
 from datetime import timedelta
-from pathlib import Path
 
 import pytest
 
@@ -104,15 +103,15 @@ def test_table_against_libsemigroups():
     rows, ours, ratios = [], [], []
     for g in GROUPS:
         P = fg.Presentation.from_dict(g)
-        t, found = _best_of(lambda: search_orderings(P, budget=2.0), 3)
+        t, found = _best_of(lambda P=P: search_orderings(P, budget=2.0), 3)
         _check(g, found)
         assert t < 2.0, g["id"]
         ours.append(t)
-        st, sl = _best_of(lambda: knuth_bendix(P, max_seconds=0.5, progress=False), 3)
+        st, sl = _best_of(lambda P=P: knuth_bendix(P, max_seconds=0.5, progress=False), 3)
         sl_cell = f"{st * 1000:.2f} ms" if sl.confluent else "not done in 0.5 s"
         ls_cell, ratio = "n/a", ""
         if have_ls and P.relators:
-            lt, (done, lrules, _, _) = _best_of(lambda: _libsemigroups_shortlex(P, 0.5), 3)
+            lt, (done, lrules, _, _) = _best_of(lambda P=P: _libsemigroups_shortlex(P, 0.5), 3)
             ls_cell = f"{lt * 1000:.2f} ms ({lrules} rules)" if done else \
                 f"not done in 0.5 s ({lrules} rules)"
             if done:

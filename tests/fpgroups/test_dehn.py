@@ -5,14 +5,14 @@ from __future__ import annotations
 import itertools
 import json
 import random
-from pathlib import Path
 
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import fpgroups as fg
-from fpgroups.dehn.algorithm import TREFOIL_DEHN, DehnSolver, dehn_method, symmetrized_with_provenance
+from fpgroups.dehn.algorithm import (TREFOIL_DEHN, DehnSolver, dehn_method,
+                                     symmetrized_with_provenance)
 from fpgroups.words import Word
 
 from _support.data import DATA

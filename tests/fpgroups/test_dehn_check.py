@@ -13,7 +13,6 @@ import fpgroups as fg
 from fpgroups.cli import main
 from fpgroups.dehn.algorithm import TREFOIL_DEHN, DehnSolver
 from fpgroups.dehn.check import check_dehn
-from fpgroups.words import Word
 
 NOT_HYPERBOLIC = "not hyperbolic, so no presentation of it is Dehn-complete"
 FINITE = "finite (so hyperbolic), but on this presentation Dehn misses a trivial word"

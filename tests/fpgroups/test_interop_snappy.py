@@ -46,12 +46,12 @@ def test_m004_reads_as_the_figure_eight_group(shared_data):
 def test_m004_peripheral_curves_commute():
     # meridian and longitude span the peripheral Z^2 (Dehn's True answers are proofs)
     P = from_snappy(M004)
-    m, l = snappy_word(P, M004_MERIDIAN), snappy_word(P, M004_LONGITUDE)
+    m, lon = snappy_word(P, M004_MERIDIAN), snappy_word(P, M004_LONGITUDE)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         s = fg.word_problem(P, budget=1.0)
-    assert s.is_identity(m.commutator(l)) is True
-    assert m.exponent_sums(2) == (1, 1) and l.exponent_sums(2) == (0, 0)
+    assert s.is_identity(m.commutator(lon)) is True
+    assert m.exponent_sums(2) == (1, 1) and lon.exponent_sums(2) == (0, 0)
 
 
 def test_object_with_methods_equals_text():

@@ -7,7 +7,8 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 import fpgroups as fg
-from fpgroups import InvalidPresentationError, InvalidWordError, ParseError, Presentation, UnknownGeneratorError, Word
+from fpgroups import (InvalidPresentationError, InvalidWordError, ParseError, Presentation,
+                      UnknownGeneratorError, Word)
 from _support.strategies import presentations, words
 
 ROBOTS = fg.examples.ROBOTS3

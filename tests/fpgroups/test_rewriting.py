@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 import math
-from pathlib import Path
 
 import pytest
 from hypothesis import given, settings
@@ -14,7 +13,8 @@ import fpgroups as fg
 from fpgroups import examples
 from fpgroups.rewriting.completion import KnuthBendix
 from fpgroups.errors import FPGroupsError, NotProvenError, UnknownGeneratorError
-from fpgroups.rewriting.ordering_search import candidate_orderings, search_orderings, search_with_new_generator
+from fpgroups.rewriting.ordering_search import (candidate_orderings, search_orderings,
+                                                search_with_new_generator)
 from fpgroups.rewriting.orderings import CustomOrdering, ShortLex, Wreath, as_ordering
 from fpgroups.proofs import Consequence, Factor
 from fpgroups.rewriting.system import RewritingSystem, knuth_bendix

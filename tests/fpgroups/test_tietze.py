@@ -52,7 +52,8 @@ def random_chain(data, P, n_moves):
             r = Q.relators[i]
             rot = data.draw(st.integers(0, max(len(r) - 1, 0)))
             new = r[rot:] * r[:rot]
-            Q, step = tietze.replace_relator(Q, i, new if data.draw(st.booleans()) else new.inverse())
+            new = new if data.draw(st.booleans()) else new.inverse()
+            Q, step = tietze.replace_relator(Q, i, new)
         else:
             n = Q.n_generators
             order = data.draw(st.permutations(list(range(1, n + 1))))
@@ -77,7 +78,8 @@ def test_random_chains_verify_and_round_trip(data):
                                     (Q, iso.backward, iso.forward, tgt)):
         w = data.draw(words(pres.n_generators, 12)) if pres.n_generators else fg.Word()
         round_trip = back._apply(hom._apply(w))
-        proof = lift_generator_proofs(w, lambda v: back._apply(hom._apply(v)), proofs)
+        proof = lift_generator_proofs(w, lambda v, back=back, hom=hom: back._apply(hom._apply(v)),
+                                      proofs)
         assert proof.proves(pres, w.inverse() * round_trip)  # checked by free reduction
     assert sorted(abelian_invariants(Q)) == sorted(abelian_invariants(P))
 

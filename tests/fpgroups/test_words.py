@@ -116,7 +116,7 @@ def test_conjugate_and_commutator(w, g):
 
 @given(words(4), words(4))
 def test_exponent_sums_are_additive(u, v):
-    s = tuple(a + b for a, b in zip(u.exponent_sums(4), v.exponent_sums(4)))
+    s = tuple(a + b for a, b in zip(u.exponent_sums(4), v.exponent_sums(4), strict=True))
     assert (u * v).exponent_sums(4) == s
     assert u.exponent_sum(2) == u.exponent_sums(4)[1]
     assert u.exponent_sum(-2) == u.exponent_sum(2)

@@ -20,7 +20,8 @@ NAMES = ["F2", "Z2", "surface2", "robots3", "trefoil"]
 
 @pytest.fixture(scope="module")
 def client(tmp_path_factory):
-    distributed = pytest.importorskip("distributed", reason="needs the batch extra (dask.distributed)")
+    distributed = pytest.importorskip("distributed",
+                                      reason="needs the batch extra (dask.distributed)")
     cluster = distributed.LocalCluster(
         n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
         local_directory=str(tmp_path_factory.mktemp("dask")))
@@ -115,6 +116,6 @@ def test_empty_batch_and_quiet_progress(capsys):
 def test_random_queries_are_seeded_and_on_the_graph():
     a, b = random_queries("planar", 4, seed=3), random_queries("planar", 4, seed=3)
     assert [np.allclose(x.start, y.start) and np.allclose(x.goal, y.goal)
-            for x, y in zip(a, b)] == [True] * 4
+            for x, y in zip(a, b, strict=True)] == [True] * 4
     with pytest.raises(InvalidQueryError, match="single-robot"):
         random_queries("robots3", 2)

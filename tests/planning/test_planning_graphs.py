@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 
 import networkx as nx
@@ -21,7 +22,7 @@ from _support.planning_toys import DiskRaySpace
     ((3, 3, 3), 6, 3 * 3 * 2 * 3),
     ((3, 3, 3), 26, (27 * 26 - sum(1 for a, b in itertools.permutations(
         itertools.product(range(3), repeat=3), 2)
-        if max(abs(x - y) for x, y in zip(a, b)) > 1)) // 2),
+        if max(abs(x - y) for x, y in zip(a, b, strict=True)) > 1)) // 2),
 ])
 def test_grid_edge_counts(shape, conn, edges):
     G = grid_graph(shape, connectivity=conn)
@@ -74,9 +75,9 @@ def test_bad_graph_inputs():
 
 def test_graph_is_immutable():
     G = grid_graph((3, 3))
-    with pytest.raises(Exception):
+    with pytest.raises(ValueError, match="read-only"):
         G.weights[0] = 5.0
-    with pytest.raises(Exception):
+    with pytest.raises(dataclasses.FrozenInstanceError):
         G.metric = None
 
 
@@ -122,7 +123,7 @@ def test_label_table_interning(segments):
     letters = np.array([x for s in segments for x in s], dtype=np.int64)
     ids = t.intern_csr(offsets, letters)
     from fpgroups import Word
-    for s, i in zip(segments, ids):
+    for s, i in zip(segments, ids, strict=True):
         assert t.words[i] == Word(s)
     assert t.intern_csr(offsets, letters).tolist() == ids.tolist()
 

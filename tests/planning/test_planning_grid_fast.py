@@ -4,7 +4,6 @@ Each is checked against the plain method it replaces (brute-force arc lists,
 ``free_segments`` and ``segment_words`` on gathered end points): equal, not close.
 """
 
-from pathlib import Path
 
 import numpy as np
 import pytest

@@ -30,7 +30,7 @@ def brute_force(graph, space, start, goal, max_len):
     labels = {}
     tails = graph.tails()
     offsets, letters = space.segment_words(graph.positions[tails], graph.positions[graph.indices])
-    for a, (u, v) in enumerate(zip(tails.tolist(), graph.indices.tolist())):
+    for a, (u, v) in enumerate(zip(tails.tolist(), graph.indices.tolist(), strict=True)):
         labels.setdefault(u, []).append((v, Word(letters[offsets[a]:offsets[a + 1]].tolist())))
     layer, best = {(start, Word())}, {}
     for length in range(max_len + 1):
@@ -92,7 +92,7 @@ def test_deterministic_and_tie_break(grid_one):
     b = homotopy_classes(grid_one, (0, 3), (7, 3), ONE, k=5)
     assert [p.nodes for p in a] == [p.nodes for p in b]
     # above and below the symmetric disk: equal costs, ordered by shortlex of the class
-    for p, q in zip(a, a[1:]):
+    for p, q in zip(a, a[1:], strict=False):
         if abs(p.cost - q.cost) < 1e-9:
             assert p.normal_form.shortlex_key() < q.normal_form.shortlex_key()
 
@@ -219,7 +219,7 @@ def test_property_valid_distinct_sorted(cx, cy, r, sx, gx, conn):
         warnings.simplefilter("error")
         paths = homotopy_classes(G, s, g, space, k=4)
     assert len(paths) == 4
-    assert all(a.cost <= b.cost + 1e-12 for a, b in zip(paths, paths[1:]))
+    assert all(a.cost <= b.cost + 1e-12 for a, b in zip(paths, paths[1:], strict=False))
     assert len({p.normal_form for p in paths}) == 4
     for p in paths:
         validate_path(G, space, p, s, g)

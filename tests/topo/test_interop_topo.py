@@ -42,7 +42,7 @@ def test_points_and_csv_give_the_tabulated_invariants(name, knots, tmp_path):
     rows = ["component,x,y,z"] + [f"{i},{x!r},{y!r},{z!r}" for i, comp in enumerate(comps)
                                   for x, y, z in comp]
     f.write_text("\n".join(rows) + "\n")
-    assert [np.allclose(a, b) for a, b in zip(read_polygons_csv(f), comps)] == \
+    assert [np.allclose(a, b) for a, b in zip(read_polygons_csv(f), comps, strict=True)] == \
         [True] * len(comps)
     assert link_from_points(f).presentation == K.presentation
 
@@ -77,8 +77,8 @@ def test_pd_without_spherogram_names_the_extra(monkeypatch):
 def _linking_number(A, B) -> float:
     """Half the signed crossings of two polygons in the z-projection (over = larger z)."""
     total = 0.0
-    for a0, a1 in zip(A, np.roll(A, -1, axis=0)):
-        for b0, b1 in zip(B, np.roll(B, -1, axis=0)):
+    for a0, a1 in zip(A, np.roll(A, -1, axis=0), strict=True):
+        for b0, b1 in zip(B, np.roll(B, -1, axis=0), strict=True):
             r, s, q = (a1 - a0)[:2], (b1 - b0)[:2], (b0 - a0)[:2]
             den = r[0] * s[1] - r[1] * s[0]
             if abs(den) < 1e-12:

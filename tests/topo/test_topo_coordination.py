@@ -206,7 +206,7 @@ def test_random_loops_word_and_braid_agree(space):
     im = braid_images(space)
     base = np.array([[float(i), -float(i)] for i in range(1, n + 1)])
     trivial = 0
-    for trial in range(150):
+    for _ in range(150):
         steps = rng.integers(2, 7)
         pts = [base] + [base + rng.normal(0, 1.5, base.shape) for _ in range(steps)] + [base]
         loop = np.array(pts)

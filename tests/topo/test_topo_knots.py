@@ -290,7 +290,7 @@ def test_free_points_and_segments_agree_with_brute_force():
     from topo.knots.tubes import point_segment_distances
     segs = K.diagram.segs
     d = np.min([point_segment_distances(pts, np.tile(a, (len(pts), 1)), np.tile(b, (len(pts), 1)))
-                for a, b in zip(segs.start, segs.end)], axis=0)
+                for a, b in zip(segs.start, segs.end, strict=True)], axis=0)
     assert (K.free_points(pts) == (d > K.radius)).all()
     short = pts + rng.normal(scale=0.05, size=pts.shape)
     ok = K.free_segments(pts, short)
