@@ -41,7 +41,7 @@ def _say(msg: str) -> None:
 
 def ensure_env() -> None:
     """Create the virtual environment and install the project into it if needed."""
-    if sys.version_info < (3, 10):
+    if sys.version_info < (3, 10):  # noqa: UP036 (run by any python3, before the venv)
         sys.exit(f"run.py: Python 3.10 or newer is needed (this is {sys.version.split()[0]})")
     if not PY.exists():
         _say(f"creating virtual environment {VENV}")
