@@ -61,8 +61,12 @@ from __future__ import annotations
 import time
 from abc import ABC, abstractmethod
 from collections.abc import Callable
+from typing import TypeVar
 
 from .errors import BudgetExceededError, InvalidArgumentError
+
+# the runner itself, so run_until's callbacks see its own type (a KnuthBendix, ...)
+_R = TypeVar("_R", bound="Runner")
 
 __all__ = ["Runner", "OutOfBudget", "check_on_budget", "budget_exceeded"]
 
@@ -117,11 +121,11 @@ class Runner(ABC):
         """Do one unit of work (resumable if it raises :class:`OutOfBudget`)."""
 
     def _bound(self) -> str | None:
-        """The name of the runner's own bound when it is reached, else None."""
+        """Return the name of the runner's own bound when it is reached, else None."""
         return None
 
     def _after_run(self) -> None:  # noqa: B027 (an optional hook, empty by default)
-        """Called at the end of every run (bookkeeping)."""
+        """Do the bookkeeping at the end of every run (a hook; nothing by default)."""
 
     # -- the contract ----------------------------------------------------------------------
     @property
@@ -141,9 +145,9 @@ class Runner(ABC):
         """Run for at most ``seconds`` of wall-clock time (then resumable)."""
         self.run_until(None, seconds)
 
-    def run_until(self, predicate: Callable[[Runner], bool] | None,
+    def run_until(self: _R, predicate: Callable[[_R], bool] | None,
                   max_seconds: float | None = None,
-                  progress: Callable[[Runner], None] | None = None, *,
+                  progress: Callable[[_R], None] | None = None, *,
                   max_steps: int | None = None) -> None:
         """Run until finished, ``predicate(self)`` is true, or a budget runs out.
 
@@ -195,7 +199,7 @@ class Runner(ABC):
 
     # -- helpers for subclasses ------------------------------------------------------------
     def _budget_spent(self) -> str | None:
-        """'steps' or 'time' when this run's budget has run out, else None."""
+        """Return 'steps' or 'time' when this run's budget has run out, else None."""
         if self._step_limit is not None and self.steps >= self._step_limit:
             return "steps"
         if self._deadline is not None and time.perf_counter() >= self._deadline:
@@ -209,11 +213,11 @@ class Runner(ABC):
             raise OutOfBudget(reason)
 
     def _steps_left(self) -> int | None:
-        """Steps this run may still take (None: unbounded)."""
+        """Return the steps this run may still take (None: unbounded)."""
         return None if self._step_limit is None else max(0, self._step_limit - self.steps)
 
     def _seconds_left(self) -> float | None:
-        """Seconds this run may still take (None: unbounded)."""
+        """Return the seconds this run may still take (None: unbounded)."""
         return None if self._deadline is None else self._deadline - time.perf_counter()
 
 
@@ -230,14 +234,14 @@ def check_on_budget(on_budget: object) -> None:
     >>> check_on_budget("ignore")
     Traceback (most recent call last):
     ...
-    fpgroups.errors.FPGroupsError: on_budget must be 'return' or 'raise', got 'ignore'
+    fpgroups.errors.InvalidArgumentError: on_budget must be 'return' or 'raise', got 'ignore'
     """
     if on_budget not in ON_BUDGET:
         raise InvalidArgumentError(f"on_budget must be 'return' or 'raise', got {on_budget!r}")
 
 
 def budget_exceeded(message: str, partial: object, budget: str) -> BudgetExceededError:
-    """A :class:`~fpgroups.errors.BudgetExceededError` carrying the partial result.
+    """Return a :class:`~fpgroups.errors.BudgetExceededError` carrying the partial result.
 
     Attributes set on the error: ``partial`` (what the procedure had when it stopped, the
     result ``on_budget='return'`` would have returned) and ``budget`` (which bound ran

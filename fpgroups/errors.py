@@ -16,6 +16,8 @@ c
 
 from __future__ import annotations
 
+from typing import Any
+
 __all__ = [
     "FPGroupsError",
     "ParseError",
