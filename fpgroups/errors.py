@@ -16,7 +16,6 @@ c
 
 from __future__ import annotations
 
-from typing import Any
 
 __all__ = [
     "FPGroupsError",
