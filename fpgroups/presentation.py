@@ -24,7 +24,7 @@ from collections.abc import Iterable, Sequence
 from ._parsing import (MAX_WORD_LENGTH, is_valid_name, parse_presentation_text, parse_relator_text,
                        parse_word_text)
 from .errors import InvalidPresentationError, InvalidWordError, UnknownGeneratorError
-from .words import Word
+from .words import Word, letter_runs
 
 #: The most generators ``Presentation.free`` and the GAP reader's ``FreeGroup(n)`` build.
 MAX_GENERATORS = 10**6
@@ -237,17 +237,10 @@ class Presentation:
         if not word:
             return "IdWord" if style == "kbmag" else "1"
         parts = []
-        letters = word.letters
-        i, n = 0, len(letters)
-        while i < n:
-            x = letters[i]
-            j = i
-            while j < n and letters[j] == x:
-                j += 1
-            run = (j - i) * (1 if x > 0 else -1)
+        for x, k in letter_runs(word.letters):
+            run = k if x > 0 else -k
             name = self._generators[abs(x) - 1]
             parts.append(name if run == 1 else f"{name}^{run}")
-            i = j
         return ("*" if style in ("gap", "kbmag") else " ").join(parts)
 
     def __str__(self) -> str:

@@ -23,7 +23,8 @@ Word([-2, -1, -2, 1, 2, 2])
 from __future__ import annotations
 
 import array
-from collections.abc import Iterable, Iterator
+from collections.abc import Iterable, Iterator, Sequence
+from itertools import groupby
 from typing import Union, overload
 
 from .errors import InvalidWordError, WordTooLongError
@@ -31,7 +32,7 @@ from .errors import InvalidWordError, WordTooLongError
 #: The longest word built by ``**`` or parsed from text (letters after free reduction).
 MAX_WORD_LENGTH = 10**7
 
-__all__ = ["Word", "free_reduce", "WordLike"]
+__all__ = ["Word", "free_reduce", "WordLike", "letter_runs"]
 
 WordLike = Union["Word", Iterable[int]]
 
@@ -500,3 +501,17 @@ class Word:
 
 
 _EMPTY = Word._from_reduced(())
+
+
+def letter_runs(letters: Sequence[int]) -> list[tuple[int, int]]:
+    """Group equal adjacent letters: ``(letter, count)`` pairs, in order.
+
+    The one run-length helper behind every printed form of a word (``a^2 b^-3``, GAP's
+    ``F.1^2*F.2^-3``, rewriting rules ``a^2 B^3``).
+
+    Examples
+    --------
+    >>> letter_runs((1, 1, -2, -2, -2, 1))
+    [(1, 2), (-2, 3), (1, 1)]
+    """
+    return [(x, sum(1 for _ in group)) for x, group in groupby(letters)]

@@ -18,7 +18,7 @@ import re
 from .._parsing import parse_relator_text
 from ..errors import ParseError
 from ..presentation import MAX_GENERATORS, Presentation
-from ..words import Word
+from ..words import Word, letter_runs
 
 __all__ = ['to_gap', 'from_gap']
 
@@ -28,16 +28,9 @@ def _gap_word(word: Word, var: str = "F") -> str:
     if not word:
         return f"One({var})"
     parts = []
-    letters = word.letters
-    i, n = 0, len(letters)
-    while i < n:
-        x = letters[i]
-        j = i
-        while j < n and letters[j] == x:
-            j += 1
-        run = (j - i) * (1 if x > 0 else -1)
+    for x, k in letter_runs(word.letters):
+        run = k if x > 0 else -k
         parts.append(f"{var}.{abs(x)}" + ("" if run == 1 else f"^{run}"))
-        i = j
     return "*".join(parts)
 
 

@@ -41,7 +41,7 @@ from ..errors import (InvalidArgumentError, InvalidRuleError, NotProvenError,
 from ..presentation import Presentation, WordInput
 from ..proofs import conjugacy_proof
 from ..solvers.base import Solver
-from ..words import Word
+from ..words import Word, letter_runs
 from ._automaton import _build_automaton
 from .completion import KnuthBendix
 from .orderings import Ordering, as_ordering, encode, index_letter
@@ -295,11 +295,11 @@ class RewritingSystem:
             if not side:
                 return "1"
             names = []
-            for x in side:
+            for x, k in letter_runs(side):
                 g = gens[abs(x) - 1]
-                names.append(g if x > 0 else (g.upper() if len(g) == 1 and g.islower()
-                                               else f"{g}^-1"))
-            return " ".join(_runs(names))
+                name = g if x > 0 else (g.upper() if len(g) == 1 and g.islower() else f"{g}^-1")
+                names.append(name if k == 1 else f"{name}^{k}")
+            return " ".join(names)
         return [f"{fmt(lhs)} -> {fmt(rhs)}" for lhs, rhs in self.rules]
 
     def to_dict(self) -> dict:
@@ -512,17 +512,6 @@ def _rules_hold(P: Presentation, rules) -> bool:
 
 def _is_inverse_rule(lhs: str, rhs: str) -> bool:
     return not rhs and len(lhs) == 2 and ord(lhs[0]) ^ 1 == ord(lhs[1])
-
-
-def _runs(names: list[str]) -> list[str]:
-    out, i = [], 0
-    while i < len(names):
-        j = i
-        while j < len(names) and names[j] == names[i]:
-            j += 1
-        out.append(names[i] if j - i == 1 else f"{names[i]}^{j - i}")
-        i = j
-    return out
 
 
 class RewritingSolver(Solver):
