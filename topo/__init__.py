@@ -1,7 +1,7 @@
 """topo: group presentations and path words from geometry.
 
 Planar obstacles, unlinked tori, knot and link complements, and the coordination space
-of N robots (see DESIGN.md). Each space fulfils the :class:`~topo.space.Space` contract:
+of N robots (see docs/ARCHITECTURE.md). Each space fulfils the :class:`~topo.space.Space` contract:
 ``.presentation`` (an :class:`fpgroups.Presentation`), ``.obstacles``, ``.word(path)``,
 the vectorized ``.segment_words(starts, ends)`` (CSR arrays of letters),
 ``.free_points`` and ``.free_segments``.

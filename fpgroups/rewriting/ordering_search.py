@@ -3,7 +3,7 @@
 Whether completion terminates depends on the ordering: Z x F2 completes with 14 rules
 under shortlex ``a A p P q Q`` and never under ``a p q A P Q``; the robots' presentation,
 the surface groups and BS(1,2) complete under wreath orderings and never under shortlex
-(DESIGN.md). :func:`search_orderings` runs many completions side by side
+(docs/ARCHITECTURE.md). :func:`search_orderings` runs many completions side by side
 (:class:`OrderingRace`), round-robin with doubling slices of work (so a quick success is
 found quickly, whatever its place in the list), and keeps the first confluent system in a
 fixed priority, so the answer does not depend on the machine's speed or load. With

@@ -171,7 +171,7 @@ def test_dehn_method_registry_hook():
 def test_robots_linear_and_cyclic():
     s = SOLVERS["robots3"]
     P = s.presentation
-    w = P.word("d a c d^-1 c^-1 a^-1")       # DESIGN.md: d commutes with a c
+    w = P.word("d a c d^-1 c^-1 a^-1")       # docs/ARCHITECTURE.md: d commutes with a c
     assert s.reduce(w) == w                     # linear Dehn is stuck
     assert s.cyclic_reduce(w) == Word()
     assert s.normal_form("d a c d^-1") != s.normal_form("a c")

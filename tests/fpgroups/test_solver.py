@@ -91,7 +91,7 @@ def _z_x_f2_normal_form(standard, v):
 def test_robots3_is_canonical_and_known_relations_hold(solvers):
     s = solvers["robots3"]
     assert s.canonical and s.complete is True and s.method == "knuth-bendix"
-    # DESIGN.md: d commutes with a c, so `d a c d^-1` and `a c` are one class
+    # docs/ARCHITECTURE.md: d commutes with a c, so `d a c d^-1` and `a c` are one class
     assert s.equal("d a c d^-1", "a c") is True
     assert s.equal("a c", "c a") is False
     assert s.normal_form("d a c d^-1") == s.normal_form("a c")

@@ -14,7 +14,7 @@ paths), is a relator (the paper's Proposition 2). The intersections are:
   turns ``(x_i - x_j, x_k - x_l)`` once round the origin.
 
 :func:`paper_relators` writes the paper's formulas (1a), (1b), (1c), (2) in our names,
-with the fix recorded in DESIGN.md (the last letter of (1a) is ``u_{n,p}^-1``) and
+with the fix recorded in docs/ARCHITECTURE.md (the last letter of (1a) is ``u_{n,p}^-1``) and
 with our sign convention (sigma_k = '+' when robot k is to the right). Every derived
 relator of type 1 equals a paper relator up to cyclic permutation and inversion, and
 conversely; for type 2 the paper's "for all sigma, gamma" is more than the geometry
@@ -23,7 +23,7 @@ gives (only sign vectors of two clusters at distinct x-positions intersect).
 For N = 3 the table ``a = u12, b = u13+^-1, c = u13-, d = u23`` makes the paper's
 abbreviated relators ``a c d a^-1 b d^-1, a c a^-1 b, c d b d^-1`` hold verbatim (they
 are our relators of types 1a, 1b, 1c). The paper's own letter table (b = u_{1,3/+} with
-the paper's eq. (3) signs) does not: see DESIGN.md.
+the paper's eq. (3) signs) does not: see docs/ARCHITECTURE.md.
 
 Examples
 --------
