@@ -42,7 +42,15 @@ __all__ = [
 
 
 class FPGroupsError(Exception):
-    """Root of every exception raised by fpgroups."""
+    """Root of every exception raised by fpgroups.
+
+    Every subclass pickles with its message and attributes (process pools and Dask send
+    exceptions back by pickle), whatever its constructor's signature: :meth:`__reduce__`
+    rebuilds the instance from ``args`` and its ``__dict__`` without calling ``__init__``.
+    """
+
+    def __reduce__(self):
+        return _rebuild_error, (type(self), self.args, dict(self.__dict__))
 
 
 class InvalidWordError(FPGroupsError, ValueError):
@@ -124,14 +132,6 @@ class WordTooLongError(ParseError, InvalidWordError):
         super().__init__(reason, text, position, token)
         self.length = length
 
-    def __reduce__(self):
-        return (_rebuild_too_long, (self.reason, self.text, self.position, self.token,
-                                    self.length))
-
-
-def _rebuild_too_long(reason, text, position, token, length):
-    return WordTooLongError(reason, text, position, token, length)
-
 
 class NestingTooDeepError(ParseError):
     """Brackets are nested deeper than the parser reads (``MAX_NESTING`` levels)."""
@@ -193,9 +193,6 @@ class BudgetExceededError(SolverError):
         self.partial = partial
         self.budget = budget
 
-    def __reduce__(self):
-        return (type(self), (str(self), self.partial, self.budget))
-
 
 class MissingExtraError(FPGroupsError, ImportError):
     """An optional dependency is not installed; the message names the extra to install.
@@ -213,3 +210,11 @@ class MissingExtraError(FPGroupsError, ImportError):
                          f"pip install 'fpgroups[{extra}]' (or pip install {package})")
         self.extra = extra
         self.package = package
+
+
+def _rebuild_error(cls: type, args: tuple, state: dict) -> BaseException:
+    """Rebuild a pickled error: ``args`` as given, attributes from ``state``, no ``__init__``."""
+    error = cls.__new__(cls, *args)
+    error.args = args
+    error.__dict__.update(state)
+    return error

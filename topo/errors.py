@@ -81,9 +81,6 @@ class IrregularProjectionError(GeometryError):
         self.reason = reason
         self.direction = None if direction is None else np.array(direction, dtype=float)
 
-    def __reduce__(self):
-        return type(self), (self.reason, self.direction)
-
 
 class ObstacleCollisionError(TopoError, ValueError):
     """A path enters an obstacle.
@@ -100,9 +97,6 @@ class ObstacleCollisionError(TopoError, ValueError):
         super().__init__(message)
         self.segment = segment
         self.obstacle = obstacle
-
-    def __reduce__(self):
-        return type(self), (str(self), self.segment, self.obstacle)
 
 
 class RobotCollisionError(ObstacleCollisionError):
@@ -133,9 +127,6 @@ class UnknownCatalogueEntryError(TopoError, KeyError):
 
     def __str__(self) -> str:   # KeyError would quote the message
         return str(self.args[0])
-
-    def __reduce__(self):
-        return type(self), (self.name, self.known, self.what)
 
 
 class DerivationMismatchError(TopoError):

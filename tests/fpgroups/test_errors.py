@@ -110,3 +110,61 @@ def test_budget_exceeded_error_carries_the_partial_result_and_pickles():
     assert "max_seconds" in err.budget
     back = pickle.loads(pickle.dumps(fg.BudgetExceededError("out", partial=[1], budget="b")))
     assert (str(back), back.partial, back.budget) == ("out", [1], "b")
+
+
+# -- every error class of the three error modules survives pickling (issue 13, item 15) ----
+def _error_classes():
+    import inspect
+
+    import planning.errors
+    import topo.errors
+    from fpgroups import errors
+    for module in (errors, topo.errors, planning.errors):
+        for _name, cls in sorted(vars(module).items()):
+            if inspect.isclass(cls) and issubclass(cls, BaseException) \
+                    and cls.__module__ == module.__name__:
+                yield cls
+
+
+#: sample values for constructor parameters, by name; any other parameter gets a string
+_SAMPLES = {"position": 3, "segment": 2, "obstacle": (1, 3), "index": 4, "letter": 9,
+            "generators": ("a", "b"), "known": ("trefoil",), "direction": [0.0, 0.0, 1.0],
+            "partial": [1, 2], "length": 10 ** 8, "value": {"k": -1}, "text": "<a | a c>",
+            "token": "c"}
+
+
+def _sample(cls):
+    import inspect
+    params = [p for p in list(inspect.signature(cls.__init__).parameters.values())[1:]
+              if p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD)]
+    if not params:  # (*args, **kwargs): a plain message
+        return cls(f"{cls.__name__} happened")
+    return cls(*[_SAMPLES.get(p.name, f"<{p.name}>") for p in params])
+
+
+def _same(a, b) -> bool:
+    import numpy as np
+    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
+        return isinstance(b, np.ndarray) and np.array_equal(a, b)
+    return type(a) is type(b) and a == b
+
+
+@pytest.mark.parametrize("cls", list(_error_classes()), ids=lambda c: c.__name__)
+def test_every_error_class_survives_pickling(cls):
+    """Process pools and Dask send exceptions back by pickle: message and attributes stay."""
+    import pickle
+    err = _sample(cls)
+    back = pickle.loads(pickle.dumps(err))
+    assert type(back) is cls
+    assert str(back) == str(err)
+    assert back.args == err.args
+    assert sorted(vars(back)) == sorted(vars(err))
+    for name, value in vars(err).items():
+        assert _same(getattr(back, name), value), name
+
+
+def test_the_walk_finds_every_class():
+    names = {c.__name__ for c in _error_classes()}
+    assert {"ParseError", "UnknownGeneratorError", "MissingExtraError", "IrregularProjectionError",
+            "ObstacleCollisionError", "RobotCollisionError", "UnreachableError"} <= names
+    assert len(names) >= 35
