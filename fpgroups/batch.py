@@ -3,14 +3,19 @@
 :func:`run_batch` is the one entry point every batch job goes through (Dehn completeness
 sweeps here, many planning queries in :mod:`planning.batch`). It takes an *executor*:
 
-- ``None`` (default): local worker processes (:class:`concurrent.futures.ProcessPoolExecutor`
-  with ``processes`` workers, all cores if not given); ``processes=1`` runs in this process.
+- ``None`` (default): local worker processes (one pipe each, one task at a time, so
+  the parent knows which item each runs; ``processes`` workers, all cores if not given);
+  ``processes=1`` runs in this process.
 - any :class:`concurrent.futures.Executor` you made yourself (threads, processes, ...);
 - a ``dask.distributed.Client`` (the optional ``batch`` extra: ``pip install
   fpgroups[batch]``): the work goes to the cluster's workers, local or remote.
 
-Results come back in the order of the inputs; the first task that fails raises its own
-exception here. A progress bar (tqdm) is shown when stderr is a terminal.
+Results come back in the order of the inputs; the first task in input order that fails
+raises its own exception here (whichever finishes first), a task over its ``timeout`` raises
+:class:`~fpgroups.errors.TaskTimeoutError` and a worker that dies
+:class:`~fpgroups.errors.WorkerDiedError`, both naming the item. Local worker processes
+ignore Ctrl-C (the parent stops them: no traceback from each, no process left behind).
+A progress bar (tqdm) is shown when stderr is a terminal.
 
 Examples
 --------
@@ -27,15 +32,24 @@ Examples
 
 from __future__ import annotations
 
+import math
+import multiprocessing
 import os
-from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
-from contextlib import contextmanager
-from typing import Any, TypeVar
+import reprlib
+import signal
+import threading
+import time
 from collections.abc import Callable, Iterable, Iterator, Sequence
+from concurrent.futures import FIRST_COMPLETED, BrokenExecutor, Executor, wait
+from contextlib import contextmanager
+from multiprocessing import connection
+from numbers import Real
+from typing import Any, TypeVar
 
 from ._progress import progress_bar
 from .dehn.check import check_dehn
-from .errors import InvalidArgumentError, MissingExtraError
+from .errors import (BatchError, InvalidArgumentError, MissingExtraError, TaskTimeoutError,
+                     WorkerDiedError)
 
 __all__ = ["run_batch", "check_dehn_many", "as_executor", "open_executor"]
 
@@ -45,7 +59,7 @@ R = TypeVar("R")
 
 def run_batch(function: Callable[[T], R], items: Iterable[T], *, executor: Any = None,
               processes: int | None = None, progress: bool | None = None,
-              desc: str = "batch") -> list[R]:
+              desc: str = "batch", timeout: float | None = None) -> list[R]:
     """Apply ``function`` to every item, in parallel; results in input order.
 
     Parameters
@@ -59,11 +73,19 @@ def run_batch(function: Callable[[T], R], items: Iterable[T], *, executor: Any =
         Where to run; None means local processes (see ``processes``).
     processes : int, optional
         Worker processes when ``executor`` is None (default: ``os.cpu_count()``);
-        1 runs everything in this process, without a pool.
+        1 runs everything in this process, without a pool (with a ``timeout``: in one
+        worker process, so that a task over its time can be stopped).
     progress : bool, optional
         Show a tqdm bar; default: only when stderr is a terminal and tqdm is installed.
     desc : str
         Label of the progress bar.
+    timeout : float, optional
+        Per-task limit in seconds (default: none). A task that runs longer raises
+        :class:`~fpgroups.errors.TaskTimeoutError` naming its item. On local processes
+        (``executor=None``) the time counts from the moment a worker starts the task,
+        and the worker is killed. On another executor at most as many tasks as it has
+        workers are in flight at once and the time counts from submission; the task is
+        cancelled, but a thread that is already running it cannot be stopped.
 
     Returns
     -------
@@ -72,17 +94,32 @@ def run_batch(function: Callable[[T], R], items: Iterable[T], *, executor: Any =
 
     Raises
     ------
-    FPGroupsError
-        If ``processes`` is not a positive integer or ``executor`` has no ``submit``.
+    InvalidArgumentError
+        If ``processes`` is not a positive integer, ``timeout`` not a positive number,
+        or ``executor`` has no ``submit``.
+    TaskTimeoutError
+        A task ran longer than ``timeout`` (names the item).
+    WorkerDiedError
+        The worker process running a task died (killed, out of memory); names the item.
     Exception
-        The exception of the first failing task (in input order), re-raised.
+        The exception of the first failing task in input order, re-raised: whichever
+        tasks finish first, the same input gives the same error. Tasks after it are
+        cancelled (local workers running them are stopped); tasks before it finish, in
+        case one of them fails too.
     """
     items = list(items)
-    if processes is not None and (not isinstance(processes, int) or processes < 1):
+    if processes is not None and (isinstance(processes, bool) or not isinstance(processes, int)
+                                  or processes < 1):
         raise InvalidArgumentError(f"processes must be a positive integer, got {processes!r}")
+    if timeout is not None and (isinstance(timeout, bool) or not isinstance(timeout, Real)
+                                or not math.isfinite(timeout) or timeout <= 0):
+        raise InvalidArgumentError(f"timeout must be a positive number of seconds, "
+                                   f"got {timeout!r}")
     bar = progress_bar(len(items), desc, progress)
     try:
-        if executor is None and (processes == 1 or len(items) <= 1):
+        if not items:
+            return []
+        if executor is None and timeout is None and (processes == 1 or len(items) == 1):
             out = []
             for item in items:
                 out.append(function(item))
@@ -90,9 +127,8 @@ def run_batch(function: Callable[[T], R], items: Iterable[T], *, executor: Any =
             return out
         if executor is None:
             workers = min(processes or os.cpu_count() or 1, len(items))
-            with ProcessPoolExecutor(max_workers=workers) as pool:
-                return _submit_all(pool, function, items, bar)
-        return _submit_all(as_executor(executor), function, items, bar)
+            return _run_local(function, items, workers, bar, timeout)
+        return _submit_all(as_executor(executor), function, items, bar, timeout)
     finally:
         bar.close()
 
@@ -171,20 +207,237 @@ def as_executor(executor: Any) -> Executor:
 
 
 # -- helpers --------------------------------------------------------------------------
-def _submit_all(executor: Executor, function, items, bar) -> list:
-    futures = [executor.submit(function, item) for item in items]
-    index = {f: i for i, f in enumerate(futures)}
+def _show(item) -> str:
+    return reprlib.repr(item)
+
+
+def _first(failure, index: int, error: BaseException):
+    """Keep the failure of the lowest input index (``failure`` is None or ``(index, error)``)."""
+    return (index, error) if failure is None or index < failure[0] else failure
+
+
+# local worker processes: one pipe each, one task at a time, so the parent knows which item
+# each worker runs (for the per-task timeout and to name the item of a worker that dies)
+def _worker_main(conn, function) -> None:
+    # Ctrl-C goes to the whole process group: the parent stops the workers, they do not
+    # print a KeyboardInterrupt traceback each
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    while True:
+        try:
+            task = conn.recv()
+        except (EOFError, OSError):
+            return
+        if task is None:
+            return
+        index, item = task
+        try:
+            reply = (index, True, function(item))
+        except Exception as e:  # sent back to the parent, which re-raises it
+            reply = (index, False, e)
+        try:
+            conn.send(reply)
+        except Exception as e:  # the result or the error does not pickle
+            conn.send((index, False, BatchError(
+                f"batch item {index} ({_show(reply[2])[:80]}...): its "
+                f"{'result' if reply[1] else 'error'} cannot be sent back: {e}", index)))
+
+
+class _Worker:
+    def __init__(self, ctx, function):
+        self.conn, child = ctx.Pipe()
+        self.process = ctx.Process(target=_worker_main, args=(child, function), daemon=True)
+        self.process.start()
+        child.close()
+        self.index: int | None = None   # the item it runs
+        self.deadline = math.inf
+
+    def give(self, index: int, item, timeout: float | None) -> None:
+        self.conn.send((index, item))
+        self.index = index
+        self.deadline = math.inf if timeout is None else time.monotonic() + timeout
+
+    def stop(self) -> None:
+        if self.process.is_alive():
+            self.process.kill()
+        self.index = None
+
+
+def _start_workers(ctx, function, n: int) -> list[_Worker]:
+    # the workers inherit an ignored SIGINT, so a Ctrl-C right after a fork cannot reach
+    # one before it ignores SIGINT itself
+    main = threading.current_thread() is threading.main_thread()
+    old = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
     try:
-        for f in as_completed(futures):
-            bar.update(1)
-            if f.exception() is not None:
+        return [_Worker(ctx, function) for _ in range(n)]
+    finally:
+        if main:
+            signal.signal(signal.SIGINT, old)
+
+
+def _run_local(function, items: list, workers: int, bar, timeout: float | None) -> list:
+    ctx = multiprocessing.get_context()
+    pool: list[_Worker] = []
+    results: list = [None] * len(items)
+    failure = None
+    todo = iter(range(len(items)))
+    try:
+        pool = _start_workers(ctx, function, workers)
+        for w in pool:
+            index = next(todo, None)
+            if index is not None:
+                w.give(index, items[index], timeout)
+        while True:
+            busy = [w for w in pool if w.index is not None]
+            if not busy:
                 break
+            wait_for = None
+            if timeout is not None:
+                wait_for = max(0.0, min(w.deadline for w in busy) - time.monotonic())
+            ready = set(connection.wait([w.conn for w in busy] + [w.process.sentinel
+                                                                  for w in busy], wait_for))
+            for w in busy:
+                index = w.index
+                if w.conn in ready or w.conn.poll():
+                    try:
+                        _, ok, value = w.conn.recv()
+                    except (EOFError, OSError):
+                        ok, value = False, None
+                    if value is None and not ok:    # the pipe closed: the worker died
+                        w.process.join(1)
+                        failure = _first(failure, index, _died(index, items[index],
+                                                               w.process.exitcode))
+                        w.stop()
+                        continue
+                    w.index = None
+                    if ok:
+                        results[index] = value
+                        bar.update(1)
+                    else:
+                        failure = _first(failure, index, value)
+                elif w.process.sentinel in ready:
+                    w.process.join(1)
+                    failure = _first(failure, index, _died(index, items[index],
+                                                           w.process.exitcode))
+                    w.index = None
+                elif time.monotonic() >= w.deadline:
+                    w.stop()
+                    failure = _first(failure, index, TaskTimeoutError(
+                        f"batch item {index} ({_show(items[index])}) ran longer than its "
+                        f"timeout of {timeout:g} s", index, _show(items[index]), timeout))
+            if failure is not None:
+                # later items cannot change the outcome; earlier ones still run
+                for w in pool:
+                    if w.index is not None and w.index > failure[0]:
+                        w.stop()
+                continue
+            for w in pool:
+                if w.index is None and w.process.is_alive():
+                    index = next(todo, None)
+                    if index is None:
+                        break
+                    w.give(index, items[index], timeout)
+        if failure is not None:
+            raise failure[1]
+        return results
+    finally:
+        _shutdown(pool, clean=failure is None)
+
+
+def _died(index: int, item, exitcode: int | None) -> WorkerDiedError:
+    how = (f"killed by signal {-exitcode}" if exitcode is not None and exitcode < 0 else
+           f"exit code {exitcode}")
+    return WorkerDiedError(f"the worker process running batch item {index} ({_show(item)}) "
+                           f"died ({how})", index, _show(item), exitcode)
+
+
+def _shutdown(pool: list[_Worker], clean: bool) -> None:
+    """Stop every worker and reap it: no child process outlives the batch."""
+    for w in pool:
+        if clean and w.process.is_alive():
+            try:
+                w.conn.send(None)
+            except OSError:
+                pass
+        else:
+            w.stop()
+    for w in pool:
+        w.process.join(2 if clean else 1)
+        if w.process.is_alive():
+            w.process.kill()
+            w.process.join()
+        w.conn.close()
+
+
+def _capacity(executor) -> int | None:
+    """How many tasks ``executor`` runs at once, when it can be known."""
+    n = getattr(executor, "_max_workers", None)
+    if isinstance(n, int) and n > 0:
+        return n
+    client = getattr(executor, "_client", None)      # distributed's ClientExecutor
+    if client is not None and hasattr(client, "nthreads"):
+        try:
+            return max(1, sum(client.nthreads().values()))
+        except Exception:  # a cluster that cannot say: submit everything at once
+            return None
+    return None
+
+
+def _submit_all(executor: Executor, function, items, bar, timeout: float | None = None) -> list:
+    n = len(items)
+    limit = (_capacity(executor) or n) if timeout is not None else n
+    futures: dict = {}           # in flight: future -> index
+    deadline: dict = {}
+    results: list = [None] * n
+    failure = None
+    todo = iter(range(n))
+    try:
+        while True:
+            while failure is None and len(futures) < limit:
+                index = next(todo, None)
+                if index is None:
+                    break
+                f = executor.submit(function, items[index])
+                futures[f] = index
+                deadline[f] = math.inf if timeout is None else time.monotonic() + timeout
+            if not futures:
+                break
+            wait_for = None
+            if timeout is not None:
+                wait_for = max(0.0, min(deadline.values()) - time.monotonic())
+            done, _ = wait(list(futures), timeout=wait_for, return_when=FIRST_COMPLETED)
+            now = time.monotonic()
+            for f in list(futures):
+                index = futures[f]
+                if f in done:
+                    del futures[f], deadline[f]
+                    error = f.exception()
+                    if error is None:
+                        results[index] = f.result()
+                        bar.update(1)
+                    else:
+                        failure = _first(failure, index, _named(error, index, items[index]))
+                elif now >= deadline[f]:
+                    f.cancel()
+                    del futures[f], deadline[f]
+                    failure = _first(failure, index, TaskTimeoutError(
+                        f"batch item {index} ({_show(items[index])}) ran longer than its "
+                        f"timeout of {timeout:g} s", index, _show(items[index]), timeout))
+            if failure is not None:
+                for f in list(futures):
+                    if futures[f] > failure[0]:
+                        f.cancel()
+                        del futures[f], deadline[f]
+        if failure is not None:
+            raise failure[1]
+        return results
     finally:
         for f in futures:
-            if not f.done():
-                f.cancel()
-    # raise the first failure in input order, so errors do not depend on timing
-    for f in sorted((f for f in futures if f.done() and not f.cancelled()), key=index.get):
-        if f.exception() is not None:
-            raise f.exception()
-    return [f.result() for f in futures]
+            f.cancel()
+
+
+def _named(error: BaseException, index: int, item) -> BaseException:
+    """Name the item of a task whose worker died; other errors are the task's own."""
+    if isinstance(error, BrokenExecutor) or type(error).__name__ == "KilledWorker":
+        return WorkerDiedError(f"a worker died while batch item {index} ({_show(item)}) was "
+                               f"in flight: {error}", index, _show(item))
+    return error

@@ -38,6 +38,9 @@ __all__ = [
     "NotProvenError",
     "BudgetExceededError",
     "MissingExtraError",
+    "BatchError",
+    "TaskTimeoutError",
+    "WorkerDiedError",
 ]
 
 
@@ -210,6 +213,52 @@ class MissingExtraError(FPGroupsError, ImportError):
                          f"pip install 'fpgroups[{extra}]' (or pip install {package})")
         self.extra = extra
         self.package = package
+
+
+class BatchError(FPGroupsError):
+    """A task of a batch run failed outside its function (:func:`fpgroups.batch.run_batch`).
+
+    Attributes
+    ----------
+    index : int
+        0-based position of the task's item in the input.
+    item : str
+        A short ``repr`` of the item.
+    """
+
+    def __init__(self, message: str, index: int = -1, item: str = ""):
+        super().__init__(message)
+        self.index = index
+        self.item = item
+
+
+class TaskTimeoutError(BatchError, TimeoutError):
+    """A batch task ran longer than its per-task ``timeout``.
+
+    Attributes
+    ----------
+    timeout : float
+        The per-task limit in seconds.
+    """
+
+    def __init__(self, message: str, index: int = -1, item: str = "", timeout: float = 0.0):
+        super().__init__(message, index, item)
+        self.timeout = timeout
+
+
+class WorkerDiedError(BatchError):
+    """The worker process running a batch task died (killed, out of memory, crashed).
+
+    Attributes
+    ----------
+    exitcode : int or None
+        The worker's exit code (``-9``: killed by SIGKILL); None when not known.
+    """
+
+    def __init__(self, message: str, index: int = -1, item: str = "",
+                 exitcode: int | None = None):
+        super().__init__(message, index, item)
+        self.exitcode = exitcode
 
 
 def _rebuild_error(cls: type, args: tuple, state: dict) -> BaseException:

@@ -119,3 +119,84 @@ def test_random_queries_are_seeded_and_on_the_graph():
             for x, y in zip(a, b, strict=True)] == [True] * 4
     with pytest.raises(InvalidQueryError, match="single-robot"):
         random_queries("robots3", 2)
+
+
+# -- issue 13, item 15: deterministic failures, per-task timeout, dead workers named ------
+def _fail_late_or_early(x):
+    """Item 0 fails after a while, item 1 at once: completion order is the reverse of input."""
+    time.sleep(0.6 if x == 0 else 0.0)
+    if x in (0, 1):
+        raise ValueError(f"item {x} failed")
+    return x
+
+
+def _sleep_or_die(x):
+    import os
+    import signal
+    if x == "die":
+        os.kill(os.getpid(), signal.SIGKILL)
+    if x == "hang":
+        time.sleep(60)
+    return x
+
+
+def _collide(x):
+    from topo.errors import RobotCollisionError
+    raise RobotCollisionError(f"robots meet on segment {x}", x, (1, 3))
+
+
+@pytest.mark.parametrize("where", ["processes", "threads", "dask"])
+def test_first_failure_in_input_order_not_the_first_to_finish(where, request):
+    """Item 1 fails first in time, item 0 first in the input: item 0's error is raised."""
+    if where == "processes":
+        opts = {"processes": 2}
+    elif where == "threads":
+        opts = {"executor": ThreadPoolExecutor(2)}
+    else:
+        opts = {"executor": request.getfixturevalue("client")}
+    with pytest.raises(ValueError, match="item 0 failed"):
+        run_batch(_fail_late_or_early, [0, 1, 2, 3], **opts)
+
+
+def test_a_task_over_its_timeout_is_stopped_and_named():
+    import multiprocessing
+    before = set(multiprocessing.active_children())     # e.g. the Dask fixture's workers
+    t0 = time.monotonic()
+    with pytest.raises(fg.TaskTimeoutError, match="item 1 .'hang'. ran longer") as info:
+        run_batch(_sleep_or_die, ["a", "hang", "b", "c"], processes=2, timeout=1.0)
+    assert time.monotonic() - t0 < 10          # not the 60 s the task asks for
+    assert (info.value.index, info.value.item, info.value.timeout) == (1, "'hang'", 1.0)
+    assert set(multiprocessing.active_children()) <= before   # hung worker killed and reaped
+    # one process, and threads (which cannot be stopped, but the batch does not wait)
+    with pytest.raises(fg.TaskTimeoutError):
+        run_batch(_sleep_or_die, ["hang"], processes=1, timeout=0.5)
+    pool = ThreadPoolExecutor(1)
+    t0 = time.monotonic()
+    with pytest.raises(fg.TaskTimeoutError, match="item 0"):
+        run_batch(time.sleep, [3.0, 0.0], executor=pool, timeout=0.3)
+    assert time.monotonic() - t0 < 2.5
+    pool.shutdown(wait=False, cancel_futures=True)
+    assert run_batch(_sleep_or_die, ["a", "b"], processes=2, timeout=30) == ["a", "b"]
+
+
+def test_a_killed_worker_names_its_item():
+    import multiprocessing
+    before = set(multiprocessing.active_children())
+    with pytest.raises(fg.WorkerDiedError, match=r"item 2 \('die'\) died \(killed by signal 9\)") \
+            as info:
+        run_batch(_sleep_or_die, ["a", "b", "die", "c"], processes=2)
+    assert (info.value.index, info.value.exitcode) == (2, -9)
+    assert set(multiprocessing.active_children()) <= before
+
+
+def test_an_error_comes_back_from_a_worker_with_its_attributes():
+    from topo.errors import RobotCollisionError
+    with pytest.raises(RobotCollisionError, match="segment 4") as info:
+        run_batch(_collide, [4, 5], processes=2)
+    assert (info.value.segment, info.value.obstacle) == (4, (1, 3))
+
+
+@pytest.mark.parametrize("timeout", [0, -1, float("nan"), float("inf"), "1", True])
+def test_bad_timeouts_are_typed_errors(timeout):
+    with pytest.raises(fg.InvalidArgumentError, match="timeout"):
+        run_batch(abs, [1], timeout=timeout)
