@@ -26,7 +26,7 @@ from .errors import (BudgetExceededError, FPGroupsError, HomomorphismError,
                      ParseError, SolverError, TietzeError, UnknownExampleError,
                      UnknownGeneratorError, UnknownGroupError, UnreadableInputError,
                      VerificationError, WordTooLongError, NestingTooDeepError)
-from .errors import BatchError, TaskTimeoutError, WorkerDiedError
+from .errors import BatchError, TaskTimeoutError, UnreachableSchedulerError, WorkerDiedError
 from ._runner import Runner
 # 1: values
 from .words import Word, free_reduce
@@ -61,7 +61,7 @@ __all__ = [
     "SolverError", "NotProvenError", "BudgetExceededError", "MissingExtraError",
     "InvalidArgumentError", "InvalidOrderingError", "InvalidRuleError", "UnknownGroupError",
     "UnknownExampleError", "UnreadableInputError", "WordTooLongError", "NestingTooDeepError",
-    "BatchError", "TaskTimeoutError", "WorkerDiedError",
+    "BatchError", "TaskTimeoutError", "WorkerDiedError", "UnreachableSchedulerError",
     # values
     "Word", "free_reduce", "Presentation", "Factor", "Consequence",
     # maps, interop, catalogue

@@ -37,6 +37,7 @@ import multiprocessing
 import os
 import reprlib
 import signal
+import socket
 import threading
 import time
 from collections.abc import Callable, Iterable, Iterator, Sequence
@@ -49,7 +50,7 @@ from typing import Any, TypeVar
 from ._progress import progress_bar
 from .dehn.check import check_dehn
 from .errors import (BatchError, InvalidArgumentError, MissingExtraError, TaskTimeoutError,
-                     WorkerDiedError)
+                     UnreachableSchedulerError, WorkerDiedError)
 
 __all__ = ["run_batch", "check_dehn_many", "as_executor", "open_executor"]
 
@@ -157,33 +158,81 @@ def check_dehn_many(presentations: Sequence, *, max_length: int = 12,
 
 @contextmanager
 def open_executor(processes: int | None = None, dask_workers: int | None = None,
-                  scheduler: str | None = None) -> Iterator[Any]:
+                  scheduler: str | None = None, *,
+                  connect_timeout: float = 10.0) -> Iterator[Any]:
     """Yield the executor a command line asks for, and close it afterwards.
 
     ``scheduler`` (an address such as ``tcp://host:8786``) connects a Dask Client to a
-    running cluster; ``dask_workers`` starts a ``LocalCluster`` of that many one-thread
-    worker processes; otherwise yields None (local processes, see :func:`run_batch`).
+    running cluster, waiting at most ``connect_timeout`` seconds; ``dask_workers`` starts
+    a ``LocalCluster`` of that many one-thread worker processes; otherwise yields None
+    (local processes, see :func:`run_batch`).
 
     Raises
     ------
+    InvalidArgumentError
+        If ``dask_workers`` is not a positive integer or ``scheduler`` is not an address
+        (``tcp://host:port``, ``tls://...``, ...).
+    UnreachableSchedulerError
+        If no scheduler answers at ``scheduler`` within ``connect_timeout`` seconds.
     MissingExtraError
         If Dask is asked for and ``distributed`` (the ``batch`` extra) is not installed.
     """
     if scheduler is None and dask_workers is None:
         yield None
         return
+    if dask_workers is not None and (isinstance(dask_workers, bool) or
+                                     not isinstance(dask_workers, int) or dask_workers < 1):
+        raise InvalidArgumentError(f"dask_workers (--dask-workers) must be a positive "
+                                   f"integer, got {dask_workers!r}")
     try:
         import distributed
     except ImportError:
         raise MissingExtraError("batch runs on Dask", "distributed", "batch") from None
     if scheduler is not None:
-        with distributed.Client(scheduler) as client:
+        with _connect(distributed, scheduler, connect_timeout) as client:
             yield client
         return
-    with distributed.LocalCluster(n_workers=int(dask_workers), threads_per_worker=1,
+    with distributed.LocalCluster(n_workers=dask_workers, threads_per_worker=1,
                                   processes=True, dashboard_address=None) as cluster, \
             distributed.Client(cluster) as client:
         yield client
+
+
+def _connect(distributed, scheduler, timeout: float):
+    """Connect a Client to the scheduler at ``scheduler``, or raise a typed error naming it.
+
+    A TCP address is probed with a plain socket first: a Client that cannot connect
+    leaves a background loop that prints tracebacks at exit.
+    """
+    from distributed.comm import registry
+    from distributed.comm.addressing import parse_address, parse_host_port
+
+    what = f"scheduler (--scheduler) {scheduler!r}"
+    if not isinstance(scheduler, str) or not scheduler.strip():
+        raise InvalidArgumentError(f"{what} is not an address like tcp://host:8786")
+    try:
+        scheme, location = parse_address(scheduler)
+        if scheme not in registry.backends:
+            raise ValueError(f"unknown scheme {scheme!r} (known: "
+                             f"{', '.join(sorted(registry.backends))})")
+        host, port = parse_host_port(location) if scheme in ("tcp", "tls") else (None, None)
+        if port is not None and not 0 < port < 65536:
+            raise ValueError(f"port {port} out of range")
+    except (ValueError, TypeError) as e:
+        raise InvalidArgumentError(f"{what} is not an address like tcp://host:8786: {e}") \
+            from None
+    if host is not None:
+        try:
+            socket.create_connection((host, port), timeout=timeout).close()
+        except OSError as e:
+            reason = "no answer" if isinstance(e, TimeoutError) else (e.strerror or str(e))
+            raise UnreachableSchedulerError(f"cannot reach the Dask {what}: {reason}",
+                                            scheduler) from None
+    try:
+        return distributed.Client(scheduler, timeout=timeout)
+    except (OSError, TimeoutError) as e:
+        raise UnreachableSchedulerError(f"cannot reach the Dask {what}: {e}",
+                                        scheduler) from None
 
 
 def as_executor(executor: Any) -> Executor:
@@ -279,6 +328,7 @@ def _run_local(function, items: list, workers: int, bar, timeout: float | None) 
     pool: list[_Worker] = []
     results: list = [None] * len(items)
     failure = None
+    clean = False               # every task answered: the workers may exit by themselves
     todo = iter(range(len(items)))
     try:
         pool = _start_workers(ctx, function, workers)
@@ -338,9 +388,10 @@ def _run_local(function, items: list, workers: int, bar, timeout: float | None) 
                     w.give(index, items[index], timeout)
         if failure is not None:
             raise failure[1]
+        clean = True
         return results
     finally:
-        _shutdown(pool, clean=failure is None)
+        _shutdown(pool, clean)
 
 
 def _died(index: int, item, exitcode: int | None) -> WorkerDiedError:

@@ -41,6 +41,7 @@ __all__ = [
     "BatchError",
     "TaskTimeoutError",
     "WorkerDiedError",
+    "UnreachableSchedulerError",
 ]
 
 
@@ -259,6 +260,20 @@ class WorkerDiedError(BatchError):
                  exitcode: int | None = None):
         super().__init__(message, index, item)
         self.exitcode = exitcode
+
+
+class UnreachableSchedulerError(FPGroupsError, ConnectionError):
+    """No Dask scheduler answers at the address given (:func:`fpgroups.batch.open_executor`).
+
+    Attributes
+    ----------
+    address : str
+        The scheduler address that was tried.
+    """
+
+    def __init__(self, message: str, address: str = ""):
+        super().__init__(message)
+        self.address = address
 
 
 def _rebuild_error(cls: type, args: tuple, state: dict) -> BaseException:

@@ -22,11 +22,13 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import time
 from collections.abc import Sequence
 
 from fpgroups._progress import progress_bar
 from fpgroups.cli import run_command
+from fpgroups.errors import MissingExtraError
 
 from . import plot, scenarios
 from .batch import add_batch_parser, run_batch_command
@@ -76,6 +78,8 @@ def _demo(args) -> int:
     if args.k is not None and args.k < 1:
         raise InvalidQueryError(f"--k must be a positive number of classes, got {args.k}",
                                 args.k)
+    if args.plot:
+        _check_plot_file(args.plot)   # before the search, not after it
     t0 = time.perf_counter()
     sc = scenarios.get(args.scenario)
     t1 = time.perf_counter()
@@ -115,7 +119,36 @@ def _demo(args) -> int:
             fig = plot.plot_robots(paths, grid=(7, 7))
         else:
             fig = plot.plot_paths(sc.space, paths, shortened=short, title=sc.description)
-        plot.save(fig, args.plot)
+        try:
+            plot.save(fig, args.plot)
+        except OSError as e:
+            raise InvalidQueryError(f"--plot: cannot write {args.plot!r}: "
+                                    f"{e.strerror or e}", args.plot) from None
         if not args.json:
             print(f"figure written to {args.plot}")
     return 0
+
+
+def _check_plot_file(path: str) -> None:
+    """Refuse a ``--plot`` file whose folder is missing or whose format matplotlib lacks.
+
+    Raises
+    ------
+    InvalidQueryError
+        Naming the file, for a missing folder, or an extension that is not a format.
+    MissingExtraError
+        If matplotlib (the ``plot`` extra) is not installed.
+    """
+    try:
+        from matplotlib.backend_bases import FigureCanvasBase
+    except ImportError:
+        raise MissingExtraError("--plot (figures)", "matplotlib", "plot") from None
+    formats = sorted(FigureCanvasBase.get_supported_filetypes())
+    folder = os.path.dirname(os.path.abspath(path))
+    extension = os.path.splitext(path)[1].lower().lstrip(".")
+    if extension not in formats:
+        shown = f"extension '.{extension}'" if extension else "no extension"
+        raise InvalidQueryError(f"--plot {path!r}: {shown}; use one of "
+                                f"{', '.join('.' + f for f in formats)}", path)
+    if not os.path.isdir(folder):
+        raise InvalidQueryError(f"--plot {path!r}: folder {folder!r} does not exist", path)

@@ -6,7 +6,7 @@ Each subcommand lives in its own module in :mod:`fpgroups.cli.commands` and defi
 one line on stderr and exit code 2 (:func:`run_command`, shared with ``hplan``). Wherever
 a command takes a presentation it accepts the same forms (:func:`load_presentation`):
 ``'<a, b | a^2, b^3>'``, a catalogue name (``robots3``), GAP code, SnapPy's printed
-group, or ``@file`` holding any of these.
+group, or ``@file`` holding any of these (UTF-8 text, at most :data:`MAX_FILE_BYTES`).
 """
 
 from __future__ import annotations
@@ -26,7 +26,11 @@ from ..presentation import Presentation
 from . import commands
 
 __all__ = ["main", "build_parser", "emit", "load_presentation", "run_command",
-           "PRESENTATION_HELP"]
+           "PRESENTATION_HELP", "MAX_FILE_BYTES"]
+
+#: the most bytes an ``@FILE`` argument reads (16 MiB); a longer file (or a device such as
+#: ``/dev/zero`` that never ends) is refused with :class:`~fpgroups.UnreadableInputError`
+MAX_FILE_BYTES = 16 * 2 ** 20
 
 #: the help text of every presentation argument
 PRESENTATION_HELP = ("'<gens | relators>', a catalogue name (fpgroups.examples), GAP code, "
@@ -82,16 +86,15 @@ def load_presentation(text: str):
     ------
     ParseError
         Text that is none of these (the parser names the position).
-    FPGroupsError
-        An unreadable ``@file`` or an unknown catalogue name.
+    UnreadableInputError
+        An ``@file`` that cannot be read, is not UTF-8 text (binary bytes, NUL) or is
+        longer than :data:`MAX_FILE_BYTES` (read no further than that).
+    UnknownExampleError
+        An unknown catalogue name.
     """
     text = text.strip()
     if text.startswith("@"):
-        try:
-            with open(text[1:]) as fh:
-                text = fh.read().strip()
-        except OSError as e:
-            raise UnreadableInputError(f"cannot read {text[1:]!r}: {e.strerror}") from None
+        text = _read_text_file(text[1:]).strip()
     if text.startswith("<"):
         return Presentation.parse(text)
     if "generators:" in text.lower():
@@ -99,6 +102,27 @@ def load_presentation(text: str):
     if "FreeGroup" in text:
         return Presentation.from_gap(text)
     return examples.get(text).presentation
+
+
+def _read_text_file(path: str) -> str:
+    """Read at most :data:`MAX_FILE_BYTES` of UTF-8 text from ``path`` (typed errors)."""
+    try:
+        with open(path, "rb") as fh:
+            data = fh.read(MAX_FILE_BYTES + 1)
+    except OSError as e:
+        raise UnreadableInputError(f"cannot read {path!r}: {e.strerror or e}") from None
+    if len(data) > MAX_FILE_BYTES:
+        raise UnreadableInputError(f"cannot read {path!r}: longer than the limit of "
+                                   f"{MAX_FILE_BYTES} bytes (fpgroups.cli.MAX_FILE_BYTES)")
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise UnreadableInputError(f"cannot read {path!r}: not UTF-8 text (byte "
+                                   f"{data[e.start]:#04x} at offset {e.start})") from None
+    if "\x00" in text:
+        raise UnreadableInputError(f"cannot read {path!r}: not text (NUL byte at offset "
+                                   f"{text.index(chr(0))})")
+    return text
 
 
 def main(argv: list[str] | None = None) -> int:
