@@ -136,11 +136,13 @@ def run_batch(function: Callable[[T], R], items: Iterable[T], *, executor: Any =
 
 def check_dehn_many(presentations: Sequence, *, max_length: int = 12,
                     max_seconds: float = 5.0, executor: Any = None,
-                    processes: int | None = None, progress: bool | None = None) -> list:
+                    processes: int | None = None, progress: bool | None = None,
+                    timeout: float | None = None) -> list:
     """:func:`fpgroups.check_dehn` over many presentations (a completeness sweep).
 
     Each task searches up to ``max_length`` for ``max_seconds``; the verdicts carry their
-    proofs and counterexamples back (``DehnCheck``), in input order.
+    proofs and counterexamples back (``DehnCheck``), in input order. ``timeout`` is
+    :func:`run_batch`'s per-task limit (a safety net over ``max_seconds``).
 
     Examples
     --------
@@ -153,7 +155,7 @@ def check_dehn_many(presentations: Sequence, *, max_length: int = 12,
 
     task = partial(check_dehn, max_length=max_length, max_seconds=max_seconds)
     return run_batch(task, presentations, executor=executor, processes=processes,
-                     progress=progress, desc="check_dehn")
+                     progress=progress, desc="check_dehn", timeout=timeout)
 
 
 @contextmanager
@@ -352,6 +354,10 @@ def _run_local(function, items: list, workers: int, bar, timeout: float | None) 
                         _, ok, value = w.conn.recv()
                     except (EOFError, OSError):
                         ok, value = False, None
+                    except Exception as e:  # a result or error that does not unpickle here
+                        ok, value = False, BatchError(
+                            f"batch item {index} ({_show(items[index])}): its answer cannot "
+                            f"be read back: {type(e).__name__}: {e}", index, _show(items[index]))
                     if value is None and not ok:    # the pipe closed: the worker died
                         w.process.join(1)
                         failure = _first(failure, index, _died(index, items[index],

@@ -200,3 +200,19 @@ def test_an_error_comes_back_from_a_worker_with_its_attributes():
 def test_bad_timeouts_are_typed_errors(timeout):
     with pytest.raises(fg.InvalidArgumentError, match="timeout"):
         run_batch(abs, [1], timeout=timeout)
+
+
+class _Unreadable(Exception):
+    """Pickles, but cannot be rebuilt from its args (its __init__ needs two)."""
+
+    def __init__(self, a, b):
+        super().__init__(f"{a} {b}")
+
+
+def _raise_unreadable(x):
+    raise _Unreadable(x, x)
+
+
+def test_an_answer_that_cannot_be_read_back_names_its_item():
+    with pytest.raises(fg.BatchError, match=r"batch item 0 \(7\): its answer cannot be read"):
+        run_batch(_raise_unreadable, [7, 8], processes=2)
