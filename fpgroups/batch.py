@@ -84,9 +84,9 @@ def run_batch(function: Callable[[T], R], items: Iterable[T], *, executor: Any =
         Per-task limit in seconds (default: none). A task that runs longer raises
         :class:`~fpgroups.errors.TaskTimeoutError` naming its item. On local processes
         (``executor=None``) the time counts from the moment a worker starts the task,
-        and the worker is killed. On another executor at most as many tasks as it has
-        workers are in flight at once and the time counts from submission; the task is
-        cancelled, but a thread that is already running it cannot be stopped.
+        and the worker is killed. On another executor (at most as many tasks in flight
+        as it has workers, when it says how many) the time counts from submission; the
+        task is cancelled, but a thread that is already running it cannot be stopped.
 
     Returns
     -------
@@ -441,7 +441,9 @@ def _capacity(executor) -> int | None:
 
 def _submit_all(executor: Executor, function, items, bar, timeout: float | None = None) -> list:
     n = len(items)
-    limit = (_capacity(executor) or n) if timeout is not None else n
+    # no more tasks in flight than the executor runs at once (when it can say): a timeout
+    # then counts from about the task's start, and a dead worker's item is the one named
+    limit = _capacity(executor) or n
     futures: dict = {}           # in flight: future -> index
     deadline: dict = {}
     results: list = [None] * n

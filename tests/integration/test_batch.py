@@ -202,11 +202,18 @@ def test_bad_timeouts_are_typed_errors(timeout):
         run_batch(abs, [1], timeout=timeout)
 
 
+def _refuse(*args):
+    raise TypeError("this error cannot be rebuilt")
+
+
 class _Unreadable(Exception):
-    """Pickles, but cannot be rebuilt from its args (its __init__ needs two)."""
+    """Pickles, but cannot be unpickled (whatever reducers Dask or tblib install)."""
 
     def __init__(self, a, b):
         super().__init__(f"{a} {b}")
+
+    def __reduce__(self):
+        return _refuse, self.args
 
 
 def _raise_unreadable(x):
@@ -216,3 +223,23 @@ def _raise_unreadable(x):
 def test_an_answer_that_cannot_be_read_back_names_its_item():
     with pytest.raises(fg.BatchError, match=r"batch item 0 \(7\): its answer cannot be read"):
         run_batch(_raise_unreadable, [7, 8], processes=2)
+
+
+def _exit_on_die(x):
+    import os
+    if x == "die":
+        os._exit(9)
+    return x
+
+
+def test_a_dead_dask_worker_names_its_item(tmp_path):
+    distributed = pytest.importorskip("distributed")
+    import dask
+    with dask.config.set({"distributed.scheduler.allowed-failures": 0}), \
+            distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True,
+                                     dashboard_address=None,
+                                     local_directory=str(tmp_path)) as cluster, \
+            distributed.Client(cluster) as c:
+        with pytest.raises(fg.WorkerDiedError, match=r"batch item 1 \('die'\)") as info:
+            run_batch(_exit_on_die, ["a", "die", "b"], executor=c)
+    assert info.value.index == 1
