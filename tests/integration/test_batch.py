@@ -237,7 +237,7 @@ def test_a_dead_dask_worker_names_its_item(tmp_path):
     import dask
     with dask.config.set({"distributed.scheduler.allowed-failures": 0}), \
             distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True,
-                                     dashboard_address=None,
+                                     dashboard_address=":0",
                                      local_directory=str(tmp_path)) as cluster, \
             distributed.Client(cluster) as c:
         with pytest.raises(fg.WorkerDiedError, match=r"batch item 1 \('die'\)") as info:
