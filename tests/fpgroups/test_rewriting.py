@@ -173,7 +173,7 @@ def test_check_confluence_rejects_a_missing_relation():
 
 def test_rules_and_certificate():
     rws = knuth_bendix(examples.get("ZxF2").presentation)
-    assert len(rws) == 14 and rws.confluent            # docs/ARCHITECTURE.md: 14 rules under a A p P q Q
+    assert len(rws) == 14 and rws.confluent  # 14 rules under a A p P q Q (docs/ARCHITECTURE.md)
     assert rws.rules[0] == ((1, -1), ())
     d = rws.to_dict()
     assert d["confluent"] and d["ordering"] == "shortlex a < A < p < P < q < Q"
