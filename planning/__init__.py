@@ -17,8 +17,8 @@ Examples
 
 from . import scenarios
 from .errors import (InvalidGraphError, InvalidPathError, InvalidQueryError,
-                     InvalidSpaceError, NotAFreeVertexError, NotAGraphError, PlanningError,
-                     UnreachableError)
+                     InvalidSpaceError, NotAFreeVertexError, NotAGraphError, NotASpaceError,
+                     PlanningError, SearchBudgetError, UnreachableError)
 from .graphs import Graph
 from .grids import grid_graph
 from .joint import JointGraph, joint_grid_graph
@@ -36,5 +36,6 @@ __all__ = [
     "scenarios",
     # errors
     "PlanningError", "InvalidGraphError", "NotAGraphError", "InvalidQueryError",
-    "NotAFreeVertexError", "InvalidPathError", "InvalidSpaceError", "UnreachableError",
+    "NotAFreeVertexError", "InvalidPathError", "InvalidSpaceError", "NotASpaceError",
+    "UnreachableError", "SearchBudgetError",
 ]

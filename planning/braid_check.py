@@ -36,6 +36,7 @@ from fpgroups.braids import braid_is_trivial
 from topo.coordination.braids import motion_braid
 from topo.errors import GeometryError
 
+from ._checks import finite_array
 from .errors import InvalidPathError, PlanningError
 
 __all__ = ["loop_braid", "same_class_by_braids", "braid_distinct_pairs"]
@@ -57,12 +58,12 @@ def loop_braid(a, b, attempts: int = 8) -> list[int]:
     Raises
     ------
     InvalidPathError
-        If the motions are not two (T, N, 2) arrays, their ends differ, robots collide,
-        or there are more robots than supported.
+        If the motions are not two (T, N, 2) arrays of finite numbers, their ends differ,
+        robots collide, or there are more robots than supported.
     PlanningError
         If no offset puts the loop in general position within ``attempts`` tries.
     """
-    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    a, b = finite_array(a, "a", InvalidPathError), finite_array(b, "b", InvalidPathError)
     if a.ndim != 3 or a.shape[1:] != b.shape[1:] or a.shape[2] != 2:
         raise InvalidPathError(f"expected two (T, N, 2) robot motions, got {a.shape} and "
                                f"{b.shape}", (a.shape, b.shape))

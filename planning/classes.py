@@ -27,6 +27,8 @@ True
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 
 from fpgroups import Word
@@ -130,15 +132,23 @@ class ClassTable:
             return False
         return None if (min(i, j), max(i, j)) in self._unproven else True
 
-    def product(self, classes: np.ndarray, labels: np.ndarray, label_words) -> np.ndarray:
-        """Ids of ``class * label`` for arrays of class and label ids (memoized)."""
+    def product(self, classes: np.ndarray, labels: np.ndarray, label_words,
+                check: Callable[[], None] | None = None) -> np.ndarray:
+        """Ids of ``class * label`` for arrays of class and label ids (memoized).
+
+        ``check`` (a budget's time check) is called before every 64th new product.
+        """
         keys = classes.astype(np.int64) * (1 << 32) + labels
         uniq, inv = np.unique(keys, return_inverse=True)
         out = np.empty(uniq.shape[0], np.int64)
         memo = self._product
+        fresh = 0
         for j, key in enumerate(uniq.tolist()):
             c = memo.get(key)
             if c is None:
+                if check is not None and not fresh & 63:
+                    check()
+                fresh += 1
                 cls, lab = divmod(key, 1 << 32)
                 c = memo[key] = self.intern(self.normal_forms[cls] * label_words[lab])
             out[j] = c

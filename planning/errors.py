@@ -14,8 +14,12 @@ offending value as ``value``:
   of the graph;
 - :class:`InvalidPathError`: a path or robot motion given as input is malformed;
 - :class:`InvalidSpaceError`: a space answered outside its contract
-  (:class:`topo.space.Space`);
-- :class:`UnreachableError`: the request is well formed, but no path serves it.
+  (:class:`topo.space.Space`); :class:`NotASpaceError`, also a ``TypeError``: the
+  object given as a space is none;
+- :class:`UnreachableError`: the request is well formed, but no path serves it;
+- :class:`SearchBudgetError`, also an :class:`fpgroups.BudgetExceededError`: a search
+  ran out of its ``max_seconds`` or ``max_states`` budget before it had found the
+  classes asked for; the paths found until then are its ``partial``.
 
 Examples
 --------
@@ -31,11 +35,11 @@ True
 
 from __future__ import annotations
 
-from fpgroups.errors import FPGroupsError
+from fpgroups.errors import BudgetExceededError, FPGroupsError
 
 __all__ = ["PlanningError", "InvalidGraphError", "NotAGraphError", "InvalidQueryError",
-           "NotAFreeVertexError", "InvalidPathError", "InvalidSpaceError",
-           "UnreachableError"]
+           "NotAFreeVertexError", "InvalidPathError", "InvalidSpaceError", "NotASpaceError",
+           "UnreachableError", "SearchBudgetError"]
 
 
 class PlanningError(FPGroupsError, ValueError):
@@ -53,6 +57,9 @@ class PlanningError(FPGroupsError, ValueError):
     def __init__(self, message: str, value: object = None):
         super().__init__(message)
         self.value = value
+
+    def __reduce__(self):
+        return (type(self), (str(self), self.value))
 
 
 class InvalidGraphError(PlanningError):
@@ -99,8 +106,40 @@ class InvalidSpaceError(PlanningError):
     """
 
 
+class NotASpaceError(InvalidSpaceError, TypeError):
+    """The object given as a space has no ``presentation`` or no ``segment_words``."""
+
+
 class UnreachableError(PlanningError):
     """The goal cannot be reached from the start.
 
     That is, within ``max_cost`` and in the class asked for.
     """
+
+
+class SearchBudgetError(PlanningError, BudgetExceededError):
+    """A search stopped at its budget before it had found the classes asked for.
+
+    Raised by :func:`planning.homotopy_classes` and its wrappers when ``max_seconds``
+    runs out or the state table would grow beyond ``max_states``: the search never
+    returns fewer classes than asked for without saying so (a shorter list means the
+    lifted graph has no more classes within ``max_cost``).
+
+    Attributes
+    ----------
+    partial : list of HomotopyPath
+        The paths found before the budget ran out (each optimal in its class).
+    budget : str
+        Which bound ran out: ``'max_seconds=...'`` or ``'max_states=...'``.
+    value : object
+        The bound's value.
+    """
+
+    def __init__(self, message: str, partial: object = None, budget: str = "",
+                 value: object = None):
+        PlanningError.__init__(self, message, value)
+        self.partial = partial
+        self.budget = budget
+
+    def __reduce__(self):
+        return (type(self), (str(self), self.partial, self.budget, self.value))

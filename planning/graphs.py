@@ -28,6 +28,7 @@ import numpy as np
 
 from fpgroups.errors import MissingExtraError
 
+from ._checks import finite_array
 from .errors import InvalidGraphError, InvalidQueryError
 
 __all__ = ["Graph"]
@@ -64,7 +65,8 @@ class Graph:
     Raises
     ------
     InvalidGraphError
-        If the arrays are inconsistent (shapes, out-of-range heads, negative weights).
+        If the arrays are inconsistent (shapes, out-of-range heads), a position is not
+        finite, or a weight is negative or not finite.
 
     Examples
     --------
@@ -83,14 +85,18 @@ class Graph:
     symmetric: bool | None = None
 
     def __post_init__(self):
-        pos = np.asarray(self.positions, dtype=float)
+        pos = finite_array(self.positions, "positions", InvalidGraphError)
         if pos.ndim != 2:
             raise InvalidGraphError(f"positions must be an (n, d) array, got shape {pos.shape}",
                                     pos.shape)
         n = pos.shape[0]
-        indptr = np.asarray(self.indptr, dtype=np.int64)
-        indices = np.asarray(self.indices, dtype=np.int64)
-        weights = np.asarray(self.weights, dtype=float)
+        try:
+            indptr = np.asarray(self.indptr, dtype=np.int64)
+            indices = np.asarray(self.indices, dtype=np.int64)
+        except (TypeError, ValueError, OverflowError):
+            raise InvalidGraphError("indptr and indices must be arrays of integers",
+                                    "indptr/indices") from None
+        weights = np.asarray(finite_array(self.weights, "weights", InvalidGraphError))
         if indptr.shape != (n + 1,) or indptr[0] != 0 or np.any(np.diff(indptr) < 0):
             raise InvalidGraphError(f"indptr must be a nondecreasing array of n + 1 = {n + 1} "
                                     "offsets starting at 0", indptr.shape)
@@ -104,7 +110,7 @@ class Graph:
         if m and not np.all(weights >= 0):
             bad = int(np.flatnonzero(~(weights >= 0))[0])
             raise InvalidGraphError(f"arc {bad} has weight {weights[bad]}: weights must be "
-                                    "nonnegative numbers", bad)
+                                    "nonnegative finite numbers", bad)
         if self.metric not in ("euclidean", "manhattan", None):
             raise InvalidGraphError(f"unknown metric {self.metric!r}", self.metric)
         for name, arr in (("positions", pos), ("indptr", indptr), ("indices", indices),
@@ -178,11 +184,21 @@ class Graph:
         return self.positions[np.asarray(nodes, dtype=np.int64)]
 
     def nearest(self, point) -> int:
-        """Return the vertex nearest to ``point`` (lowest index among equally near ones)."""
-        p = np.asarray(point, dtype=float).reshape(-1)
+        """Return the vertex nearest to ``point`` (lowest index among equally near ones).
+
+        Raises
+        ------
+        InvalidQueryError
+            If ``point`` has the wrong dimension or a coordinate that is not finite (a NaN
+            would otherwise be "nearest" to vertex 0), or the graph has no vertex.
+        """
+        p = finite_array(point, "point").reshape(-1)
         if p.shape != (self.dim,):
             raise InvalidQueryError(f"a point of this graph has {self.dim} coordinates, got "
                                     f"{p.tolist()}", point)
+        if not self.n_vertices:
+            raise InvalidQueryError("the graph has no vertex to be nearest to a point",
+                                    p.tolist())
         return int(np.argmin(((self.positions - p) ** 2).sum(1)))
 
     def heuristic(self, goal: int, kind: str | None) -> Callable[[np.ndarray], np.ndarray]:
@@ -208,11 +224,23 @@ class Graph:
         >>> G.neighbors(1).tolist()
         [0, 2]
         """
-        positions = np.asarray(positions, dtype=float)
+        positions = finite_array(positions, "positions", InvalidGraphError)
+        if positions.ndim != 2:
+            raise InvalidGraphError("positions must be an (n, d) array, got shape "
+                                    f"{positions.shape}", positions.shape)
         n = positions.shape[0]
-        tails = np.asarray(tails, dtype=np.int64)
-        heads = np.asarray(heads, dtype=np.int64)
-        weights = np.asarray(weights, dtype=float)
+        try:
+            tails = np.asarray(tails, dtype=np.int64).reshape(-1)
+            heads = np.asarray(heads, dtype=np.int64).reshape(-1)
+        except (TypeError, ValueError, OverflowError):
+            raise InvalidGraphError("tails and heads must be arrays of vertex ids",
+                                    "tails/heads") from None
+        weights = finite_array(weights, "weights", InvalidGraphError).reshape(-1)
+        if not tails.shape == heads.shape == weights.shape:
+            raise InvalidGraphError(f"tails, heads and weights must have one entry per arc, "
+                                    f"got {tails.shape[0]}, {heads.shape[0]} and "
+                                    f"{weights.shape[0]}", (tails.shape, heads.shape,
+                                                            weights.shape))
         order = np.lexsort((weights, heads, tails))
         tails, heads, weights = tails[order], heads[order], weights[order]
         keep = np.ones(tails.shape[0], bool)
@@ -236,7 +264,8 @@ class Graph:
         Raises
         ------
         InvalidGraphError
-            If a node has no position attribute.
+            If a node has no position attribute, or positions or weights that are not
+            finite numbers.
 
         Examples
         --------
@@ -249,7 +278,9 @@ class Graph:
         nodes = list(G.nodes)
         index = {u: i for i, u in enumerate(nodes)}
         try:
-            positions = np.array([G.nodes[u][pos] for u in nodes], dtype=float)
+            positions = finite_array([G.nodes[u][pos] for u in nodes], f"node {pos!r}",
+                                     InvalidGraphError)
+            positions = positions.reshape(len(nodes), -1) if nodes else np.zeros((0, 2))
         except KeyError:
             missing = next(u for u in nodes if pos not in G.nodes[u])
             raise InvalidGraphError(f"node {missing!r} has no {pos!r} attribute", missing) from None

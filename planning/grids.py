@@ -18,18 +18,21 @@ Examples
 
 from __future__ import annotations
 
+import math
+import numbers
 from collections.abc import Callable, Sequence
 from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ._checks import finite_array, positive_float, positive_int
 from .errors import InvalidGraphError
 from .graphs import Graph
 
 if TYPE_CHECKING:
     from topo.space import Space
 
-__all__ = ["grid_graph", "OFFSETS"]
+__all__ = ["grid_graph", "OFFSETS", "MAX_GRID_VERTICES"]
 
 FreeTest = np.ndarray | Callable[[np.ndarray], np.ndarray] | None
 
@@ -49,9 +52,16 @@ OFFSETS = {4: _offsets(2, False), 8: _offsets(2, True), 6: _offsets(3, False),
            26: _offsets(3, True)}
 
 
+#: default largest number of grid points :func:`grid_graph` builds (``max_vertices``):
+#: building costs about 300 bytes per point on a 2-D 8-connected grid and 800 on a 3-D
+#: 26-connected one, so the default stays within a few GB
+MAX_GRID_VERTICES = 10 ** 7
+
+
 def grid_graph(shape: Sequence[int], *, connectivity: int | str | None = None,
                origin: float | Sequence[float] = 0.0, spacing: float = 1.0,
-               free: FreeTest = None, space: Space | None = None) -> Graph:
+               free: FreeTest = None, space: Space | None = None,
+               max_vertices: int = MAX_GRID_VERTICES) -> Graph:
     """Build a regular grid over a box, minus the vertices and edges that are not free.
 
     Parameters
@@ -63,13 +73,17 @@ def grid_graph(shape: Sequence[int], *, connectivity: int | str | None = None,
         cell decomposition (6 neighbours; odd rows shifted by half a spacing, rows
         ``spacing * sqrt(3) / 2`` apart), as in the paper's Figure 4.
     origin, spacing : float
-        Vertex ``(i, j, ...)`` sits at ``origin + spacing * (i, j, ...)``.
+        Vertex ``(i, j, ...)`` sits at ``origin + spacing * (i, j, ...)`` (finite numbers;
+        ``spacing > 0``).
     free : bool array of ``shape``, or callable(points (m, d)) -> bool array, optional
         Which vertices are free (True = free).
     space : Space, optional
         Vertices must be free points and edges free segments of the space (only
         ``free_points`` and ``free_segments`` are used; ``free_segments_indexed``, when
         the space has it, tests all edges in one call).
+    max_vertices : int
+        Refuse a grid of more points than this, before allocating anything (default
+        :data:`MAX_GRID_VERTICES`, 10^7).
 
     Returns
     -------
@@ -80,7 +94,8 @@ def grid_graph(shape: Sequence[int], *, connectivity: int | str | None = None,
     Raises
     ------
     InvalidGraphError
-        On a bad shape, connectivity or mask.
+        On a bad shape (sizes that are not positive integers, or more than
+        ``max_vertices`` points), connectivity, mask, origin or spacing.
 
     Examples
     --------
@@ -92,10 +107,27 @@ def grid_graph(shape: Sequence[int], *, connectivity: int | str | None = None,
     >>> grid_graph((3, 3), connectivity="hex").neighbors(4).tolist()  # (1, 1): odd row
     [1, 3, 5, 6, 7, 8]
     """
-    shape = tuple(int(s) for s in shape)
+    try:
+        sizes = tuple(shape)
+    except TypeError:
+        sizes = None
+    if sizes is None or len(sizes) not in (2, 3) or not all(
+            isinstance(n, numbers.Integral) and not isinstance(n, (bool, np.bool_)) and n >= 1
+            for n in sizes):
+        raise InvalidGraphError(f"grid shape must be 2 or 3 positive integer sizes, got "
+                                f"{shape!r}", shape)
+    shape = tuple(int(n) for n in sizes)
     dim = len(shape)
-    if dim not in (2, 3) or min(shape) < 1:
-        raise InvalidGraphError(f"grid shape must be 2 or 3 positive sizes, got {shape}", shape)
+    limit = positive_int(max_vertices, "max_vertices", InvalidGraphError)
+    total = math.prod(shape)
+    if total > limit:
+        raise InvalidGraphError(f"a grid of shape {shape} has {total} points, more than "
+                                f"max_vertices={limit}", shape)
+    spacing = positive_float(spacing, "spacing", InvalidGraphError)
+    origin_arr = finite_array(origin, "origin", InvalidGraphError)
+    if origin_arr.ndim > 1 or origin_arr.size not in (1, dim):
+        raise InvalidGraphError(f"origin must be a number or {dim} coordinates, got "
+                                f"{origin!r}", origin)
     if connectivity is None:
         connectivity = 8 if dim == 2 else 26
     allowed = (4, 8, "hex") if dim == 2 else (6, 26)
@@ -103,7 +135,7 @@ def grid_graph(shape: Sequence[int], *, connectivity: int | str | None = None,
         raise InvalidGraphError(f"connectivity {connectivity!r} is not one of {allowed} for a "
                                 f"{dim}-D grid", connectivity)
     idx = np.indices(shape).reshape(dim, -1).T  # row-major order
-    origin = np.broadcast_to(np.asarray(origin, dtype=float), (dim,))
+    origin = np.broadcast_to(origin_arr.reshape(-1), (dim,))
     pos = idx.astype(float)
     if connectivity == "hex":
         pos[:, 0] += 0.5 * (idx[:, 1] % 2)

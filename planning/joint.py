@@ -33,8 +33,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import InvalidGraphError, NotAFreeVertexError, NotAGraphError
-
+from ._checks import finite_array
+from .errors import InvalidGraphError, InvalidQueryError, NotAFreeVertexError, NotAGraphError
 from .graphs import Graph
 
 __all__ = ["JointGraph", "joint_grid_graph"]
@@ -159,8 +159,20 @@ class JointGraph:
         return self.base.positions[self.decode(nodes)]
 
     def nearest(self, config) -> int:
-        """Joint id of the configuration nearest to robot positions ``config`` (N, d)."""
-        c = np.asarray(config, dtype=float).reshape(self.n_robots, -1)
+        """Joint id of the configuration nearest to robot positions ``config`` (N, d).
+
+        Raises
+        ------
+        InvalidQueryError
+            If ``config`` is not ``n_robots`` points of the base graph, or has a
+            coordinate that is not finite.
+        """
+        c = finite_array(config, "config")
+        if c.size != self.n_robots * self.base.dim:
+            raise InvalidQueryError(f"a configuration of {self.n_robots} robots has "
+                                    f"{self.n_robots} x {self.base.dim} coordinates, got "
+                                    f"shape {c.shape}", c.shape)
+        c = c.reshape(self.n_robots, -1)
         return int(self.encode([[self.base.nearest(p) for p in c]])[0])
 
     # -- arcs -----------------------------------------------------------------------

@@ -26,6 +26,13 @@ the 3-robot graph; chunking does not change the result (see ``LiftedSearch._rela
 
 State data live in a paged table: pages of 256 vertex slots are allocated per class on
 first touch, so memory follows the explored region, not ``classes x vertices``.
+
+Budgets (:class:`Budget`): ``max_states`` caps the state slots, the page index entries
+and the queued entries (each at most ``max_states``: about 50 bytes per state in all,
+so the default :data:`DEFAULT_MAX_STATES` = 2^24 stays under 1 GB), checked *before*
+a table grows; ``max_seconds`` is checked before every round, every chunk of arcs and
+every 64 new class products. Either raises :class:`~planning.errors.SearchBudgetError`
+(the classes already reported stand: each is final).
 """
 
 from __future__ import annotations
@@ -36,14 +43,52 @@ from collections.abc import Callable, Iterator
 
 import numpy as np
 
-from .errors import UnreachableError
+from .errors import SearchBudgetError, UnreachableError
 
-__all__ = ["LiftedSearch"]
+__all__ = ["LiftedSearch", "Budget", "DEFAULT_MAX_STATES"]
+
+#: default cap on the states (and page index and queue entries) of one search
+DEFAULT_MAX_STATES = 1 << 24
 
 _BITS = 8
 _MASK = (1 << _BITS) - 1
 _MISSING = -(1 << 62)          # page_base of a page not allocated yet (any slot < 0)
 _ARC_CHUNK = 1 << 17           # arcs relaxed per chunk of the frontier
+
+
+class Budget:
+    """Time and memory bounds of one search; each check raises SearchBudgetError.
+
+    Parameters
+    ----------
+    max_seconds : float or None
+        Wall-clock seconds from the budget's creation (None: no limit).
+    max_states : int
+        Cap on the state slots, the page index entries and the queued entries.
+    """
+
+    def __init__(self, max_seconds: float | None = None,
+                 max_states: int = DEFAULT_MAX_STATES):
+        self.max_seconds, self.max_states = max_seconds, int(max_states)
+        self.deadline = None if max_seconds is None else time.perf_counter() + max_seconds
+
+    def remaining(self) -> float | None:
+        """Return the seconds left (None: no limit)."""
+        return None if self.deadline is None else self.deadline - time.perf_counter()
+
+    def check_time(self) -> None:
+        """Raise SearchBudgetError once ``max_seconds`` has run out."""
+        if self.deadline is not None and time.perf_counter() >= self.deadline:
+            raise SearchBudgetError(f"the search ran out of time (max_seconds="
+                                    f"{self.max_seconds})", None,
+                                    f"max_seconds={self.max_seconds}", self.max_seconds)
+
+    def check_states(self, need: int, what: str) -> None:
+        """Raise SearchBudgetError if ``need`` entries of ``what`` exceed ``max_states``."""
+        if need > self.max_states:
+            raise SearchBudgetError(f"the search needs {need} {what}, more than max_states="
+                                    f"{self.max_states}", None,
+                                    f"max_states={self.max_states}", self.max_states)
 
 
 class _StateTable:
@@ -54,9 +99,15 @@ class _StateTable:
     and one add: ``page_base[...] + (v & _MASK)``.
     """
 
-    def __init__(self, n_vertices: int):
+    def __init__(self, n_vertices: int, budget: Budget | None = None):
+        self.budget = budget = budget or Budget()
         self.n_pages = (n_vertices >> _BITS) + 1
-        self.page_base = np.full(16 * self.n_pages, _MISSING, np.int64)
+        budget.check_states(self.n_pages, "page index entries")
+        self.max_pages = budget.max_states >> _BITS        # whole pages of states
+        if not self.max_pages:
+            budget.check_states(1 << _BITS, "states (the table grows by pages of 256)")
+        self.page_base = np.full(min(16, budget.max_states // self.n_pages) * self.n_pages,
+                                 _MISSING, np.int64)
         self.used = 0
         self.dist = np.zeros(0)
         # parents as int32 (vertex ids < 2**31: see planning.joint.MAX_JOINT_IDS)
@@ -64,7 +115,7 @@ class _StateTable:
         self.pv = np.zeros(0, index)
         self.pc = np.zeros(0, np.int32)
         self.done = np.zeros(0, bool)
-        self._alloc(64)
+        self._alloc(min(64, self.max_pages))
 
     def _alloc(self, pages: int) -> None:
         size, k = pages << _BITS, self.dist.shape[0]
@@ -79,7 +130,9 @@ class _StateTable:
         """Make room in the page index for class ids below ``n_classes``."""
         need = n_classes * self.n_pages
         if need > self.page_base.shape[0]:
-            grown = np.full(max(need, 2 * self.page_base.shape[0]), _MISSING, np.int64)
+            self.budget.check_states(need, "page index entries (classes x vertex blocks)")
+            size = min(max(need, 2 * self.page_base.shape[0]), self.budget.max_states)
+            grown = np.full(size, _MISSING, np.int64)
             grown[:self.page_base.shape[0]] = self.page_base
             self.page_base = grown
 
@@ -100,7 +153,8 @@ class _StateTable:
             keys = np.unique(key[s < 0])
             need = self.used + keys.shape[0]
             if need > (self.dist.shape[0] >> _BITS):
-                self._alloc(max(need, 2 * (self.dist.shape[0] >> _BITS)))
+                self.budget.check_states(need << _BITS, "states")
+                self._alloc(min(max(need, 2 * (self.dist.shape[0] >> _BITS)), self.max_pages))
             self.page_base[keys] = np.arange(self.used, need, dtype=np.int64) << _BITS
             self.used = need
             s = self.page_base[key]
@@ -134,16 +188,26 @@ class LiftedSearch:
         Bucket width.
     progress : callable(dict), optional
         Called after every bucket.
+    budget : Budget, optional
+        Time and memory bounds (default: no time limit, :data:`DEFAULT_MAX_STATES`).
+
+    Raises
+    ------
+    SearchBudgetError
+        While iterating, when the budget runs out.
     """
 
     def __init__(self, lgraph, start: int, goal: int, classes, heuristic: Callable,
                  *, skip_identity: bool = False, max_cost: float = np.inf,
                  max_classes_per_vertex: int | None = None, delta: float = 1.0,
-                 progress: Callable[[dict], None] | None = None):
+                 progress: Callable[[dict], None] | None = None,
+                 budget: Budget | None = None):
         self.lg, self.start, self.goal, self.classes = lgraph, int(start), int(goal), classes
         self.h, self.skip_identity, self.max_cost = heuristic, skip_identity, float(max_cost)
         self.cap, self.delta, self.progress = max_classes_per_vertex, float(delta), progress
-        self.table = _StateTable(lgraph.n_vertices)
+        self.budget = budget or Budget()
+        self.table = _StateTable(lgraph.n_vertices, self.budget)
+        self._queued = 0
         self.stats = {"rounds": 0, "buckets": 0, "expanded": 0, "arcs": 0}
 
     def path(self, c: int) -> list[int]:
@@ -177,6 +241,7 @@ class LiftedSearch:
         while heap:
             b = heapq.heappop(heap)
             parts = pending.pop(b)
+            self._queued -= sum(p[0].shape[0] for p in parts)
             fc = np.concatenate([p[0] for p in parts])
             fv = np.concatenate([p[1] for p in parts])
             fg = np.concatenate([p[2] for p in parts])
@@ -193,6 +258,7 @@ class LiftedSearch:
                     if not fv.size:
                         break
                 self.stats["rounds"] += 1
+                self.budget.check_time()
                 if self.cap:
                     fc, fv, fg = self._apply_cap(fc, fv, fg, per_vertex)
                 settled[fv] = True
@@ -229,6 +295,7 @@ class LiftedSearch:
         cheaper one, and within a chunk the cheapest, then first generated, wins.
         """
         T, n = self.table, self.lg.n_vertices
+        self.budget.check_time()
         arcs, hv, w, lab = self.lg.arcs_of(fv)
         self.stats["arcs"] += hv.size
         nc = np.repeat(fc, arcs)
@@ -236,7 +303,8 @@ class LiftedSearch:
         ng += w
         moved = np.flatnonzero(lab)
         if moved.size:
-            nc[moved] = self.classes.product(nc[moved], lab[moved], self.lg.labels.words)
+            nc[moved] = self.classes.product(nc[moved], lab[moved], self.lg.labels.words,
+                                             check=self.budget.check_time)
         slots = T.slots(nc, hv, len(self.classes))
         better = np.flatnonzero(ng < T.dist[slots])
         # tail of each improving arc: arcs are grouped by tail, in frontier order
@@ -267,6 +335,8 @@ class LiftedSearch:
         return nc[now], hv[now], ng[now]
 
     def _push(self, pending, heap, b, c, v, g) -> None:
+        self._queued += c.shape[0]
+        self.budget.check_states(self._queued, "queued states")
         lst = pending.get(b)
         if lst is None:
             pending[b] = lst = []

@@ -23,6 +23,7 @@ Word([1, -3])
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -36,6 +37,9 @@ if TYPE_CHECKING:
     from topo.space import Space
 
 __all__ = ["LabelTable", "LabelledGraph"]
+
+#: segments per call to the space when labelling under a time budget
+_LABEL_CHUNK = 1 << 17
 
 
 class LabelTable:
@@ -120,6 +124,9 @@ class LabelledGraph:
     space : Space
         Its ``presentation`` and ``segment_words(starts, ends)`` are used (and
         ``segment_words_indexed`` when it has one).
+    check : callable, optional
+        A budget's time check, called between chunks of arcs while a Graph's arcs are
+        labelled (it raises to stop); the labels do not depend on it.
 
     Examples
     --------
@@ -139,7 +146,7 @@ class LabelledGraph:
     ([1, 2], [Word([1]), Word([])])
     """
 
-    def __init__(self, graph, space: Space):
+    def __init__(self, graph, space: Space, *, check: Callable[[], None] | None = None):
         if not isinstance(graph, (Graph, JointGraph)):
             raise NotAGraphError("expected a planning Graph or JointGraph, got "
                                  f"{type(graph).__name__}", type(graph).__name__)
@@ -152,6 +159,7 @@ class LabelledGraph:
             self._max_degree = int(np.diff(graph.indptr).max()) if graph.n_vertices else 0
         else:
             self._max_degree = graph.max_degree
+        self._check = check
         if isinstance(graph, Graph):
             self._arc_labels = self._label_all_arcs(graph).astype(np.int32, copy=False)
         else:
@@ -180,10 +188,30 @@ class LabelledGraph:
         ``segment_words`` on the gathered end points) gets the indices.
         """
         indexed = getattr(self.space, "segment_words_indexed", None)
-        if indexed is None:
-            return self._segment_ids(g.positions[tails], g.positions[heads])
-        offsets, letters = indexed(g.positions, tails, heads)
-        return self.labels.intern_csr(offsets, letters)
+        if self._check is None or tails.shape[0] <= _LABEL_CHUNK:
+            if indexed is None:
+                return self._segment_ids(g.positions[tails], g.positions[heads])
+            offsets, letters = indexed(g.positions, tails, heads)
+            return self.labels.intern_csr(offsets, letters)
+        # under a time budget: ask the space chunk by chunk (checking the budget between
+        # chunks), then intern the concatenation at once, so ids are the same as unchunked
+        parts_o, parts_l, base = [np.zeros(1, np.int64)], [], 0
+        for lo in range(0, tails.shape[0], _LABEL_CHUNK):
+            self._check()
+            t, h = tails[lo:lo + _LABEL_CHUNK], heads[lo:lo + _LABEL_CHUNK]
+            if indexed is None:
+                offsets, letters = self.space.segment_words(g.positions[t], g.positions[h])
+            else:
+                offsets, letters = indexed(g.positions, t, h)
+            offsets = np.asarray(offsets, dtype=np.int64)
+            if offsets.shape != (t.shape[0] + 1,):
+                raise InvalidSpaceError(f"segment offsets must have {t.shape[0] + 1} "
+                                        f"entries, got {offsets.shape}", offsets.shape)
+            parts_o.append(offsets[1:] - offsets[0] + base)
+            parts_l.append(np.asarray(letters, dtype=np.int64)[offsets[0]:offsets[-1]])
+            base = int(parts_o[-1][-1]) if parts_o[-1].size else base
+        self._check()
+        return self.labels.intern_csr(np.concatenate(parts_o), np.concatenate(parts_l))
 
     def _label_all_arcs(self, g: Graph) -> np.ndarray:
         tails = g.tails()

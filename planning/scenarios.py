@@ -71,7 +71,7 @@ class Scenario:
         """Return the scenario's optimal paths in distinct classes (see homotopy_classes)."""
         options.setdefault("solver", self.solver)
         return homotopy_classes(self.graph, self.start, self.goal, self.space,
-                                k=k or self.k, **options)
+                                k=self.k if k is None else k, **options)
 
 
 def planar(loops: bool = False, spacing: float = 1.0) -> Scenario:

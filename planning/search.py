@@ -46,11 +46,13 @@ import fpgroups as fg
 from fpgroups import Presentation, Word
 from fpgroups.errors import VerificationError
 
+from ._checks import cost_bound, finite_array, positive_float, positive_int
 from .classes import ClassTable
-from .errors import InvalidQueryError, NotAFreeVertexError, NotAGraphError, UnreachableError
+from .errors import (InvalidGraphError, InvalidQueryError, NotAFreeVertexError,
+                     NotAGraphError, NotASpaceError, SearchBudgetError, UnreachableError)
 from .graphs import Graph
 from .joint import JointGraph
-from .kernel import LiftedSearch
+from .kernel import DEFAULT_MAX_STATES, Budget, LiftedSearch
 from .labels import LabelledGraph
 
 if TYPE_CHECKING:
@@ -116,15 +118,18 @@ def homotopy_classes(graph, start, goal, space: Space, k: int = 5,
     ----------
     graph : Graph, JointGraph, or networkx graph with node attribute 'pos'
     start, goal : int (vertex) or coordinates (a point; for robots, an (N, d) array)
-        Coordinates are snapped to the nearest vertex, which must be free.
+        Coordinates (finite numbers) are snapped to the nearest vertex, which must be
+        free; the point itself must be in the free space.
     space : Space
         Its ``presentation``, ``segment_words(starts, ends)`` and, to validate start and
         goal given as coordinates, ``free_points`` are used (the topo spaces, or any
         object with these).
     k : int
-        Number of classes (fewer are returned only if the lifted graph is finite).
+        Number of classes, a positive integer (fewer are returned only if the lifted
+        graph has no more classes within ``max_cost``).
     **options
-        See :func:`iter_homotopy_classes`.
+        See :func:`iter_homotopy_classes` (``max_seconds`` and ``max_states`` bound the
+        search).
 
     Returns
     -------
@@ -135,17 +140,22 @@ def homotopy_classes(graph, start, goal, space: Space, k: int = 5,
     NotAFreeVertexError
         Start or goal not a free vertex of the graph.
     InvalidQueryError
-        Bad options (``k``, heuristic, a solver for another presentation, a bucket width
-        or class cap that is not positive).
+        Bad options or coordinates (``k`` not a positive integer, non-finite start or
+        goal, heuristic, a solver for another presentation, a bucket width, cost bound,
+        budget or class cap that is not a positive number).
     NotAGraphError
-        ``graph`` is not a graph.
+        ``graph`` is not a graph (:class:`InvalidGraphError`: it has no vertex).
+    NotASpaceError
+        ``space`` has no ``presentation`` or ``segment_words``.
     UnreachableError
         No path from start to goal (within ``max_cost``).
+    SearchBudgetError
+        ``max_seconds`` or ``max_states`` ran out before ``k`` classes were found; the
+        paths found until then are its ``partial``.
     """
-    if int(k) < 1:
-        raise InvalidQueryError(f"k must be a positive number of classes, got {k}", k)
+    k = positive_int(k, "k")
     return list(itertools.islice(iter_homotopy_classes(graph, start, goal, space, **options),
-                                 int(k)))
+                                 k))
 
 
 def iter_homotopy_classes(graph, start, goal, space: Space, *, solver: fg.Solver | None = None,
@@ -154,8 +164,13 @@ def iter_homotopy_classes(graph, start, goal, space: Space, *, solver: fg.Solver
                           max_classes_per_vertex: int | None = None,
                           bucket_width: float | None = None,
                           progress: bool | Callable[[dict], None] | None = None,
-                          lgraph: LabelledGraph | None = None) -> Iterator[HomotopyPath]:
+                          lgraph: LabelledGraph | None = None,
+                          max_seconds: float | None = None,
+                          max_states: int = DEFAULT_MAX_STATES) -> Iterator[HomotopyPath]:
     """Yield optimal paths in distinct classes, cheapest first, lazily.
+
+    Every argument is checked before any work, with the errors of
+    :func:`homotopy_classes`.
 
     Parameters
     ----------
@@ -169,27 +184,80 @@ def iter_homotopy_classes(graph, start, goal, space: Space, *, solver: fg.Solver
     target : word, optional
         Yield only the shortest path in the class of this word (text or letters).
     max_cost : float
-        Ignore paths costlier than this.
+        Ignore paths costlier than this (a number >= 0; inf: no bound).
     max_classes_per_vertex : int, optional
         Pruning heuristic: expand at most this many classes per vertex.
     bucket_width : float, optional
-        Kernel bucket width (default: the largest weight of an arc leaving the start).
+        Kernel bucket width, a positive finite number (default: the largest weight of an
+        arc leaving the start).
     progress : True or callable(dict), optional
         Report after every bucket (True prints to stderr).
     lgraph : LabelledGraph, optional
         Reuse arc labels computed for this graph and space by an earlier search.
+    max_seconds : float, optional
+        Wall-clock budget of the whole call (building the default solver, labelling the
+        arcs, searching), a positive number; None (default): no limit. It is kept to
+        within a few hundredths of a second: when it runs out, :class:`SearchBudgetError`
+        is raised, carrying the paths found so far (``partial``).
+    max_states : int
+        Memory cap of the search: at most this many states (vertex, class), page index
+        entries and queued entries, about 50 bytes each (default
+        :data:`planning.kernel.DEFAULT_MAX_STATES` = 2^24, under 1 GB). A search that
+        would need more raises :class:`SearchBudgetError` (with ``partial``) before
+        allocating it.
+
+    Raises
+    ------
+    SearchBudgetError
+        When ``max_seconds`` or ``max_states`` runs out (after the paths already
+        yielded, which stand); see also :func:`homotopy_classes`.
     """
     graph = _as_graph(graph)
+    _check_space(space)
+    if max_seconds is not None:
+        max_seconds = positive_float(max_seconds, "max_seconds")
+    budget = Budget(max_seconds, positive_int(max_states, "max_states"))
+    max_cost = cost_bound(max_cost, "max_cost")
+    if bucket_width is not None:
+        bucket_width = positive_float(bucket_width, "bucket_width")
+    if max_classes_per_vertex is not None:
+        max_classes_per_vertex = positive_int(max_classes_per_vertex,
+                                              "max_classes_per_vertex")
+    if solver is not None and not isinstance(solver, fg.Solver):
+        raise InvalidQueryError(f"solver must be an fpgroups.Solver, got "
+                                f"{type(solver).__name__}", type(solver).__name__)
+    if not (progress is None or isinstance(progress, bool) or callable(progress)):
+        raise InvalidQueryError(f"progress must be True, False, None or a function, got "
+                                f"{progress!r}", progress)
+    if lgraph is not None and not isinstance(lgraph, LabelledGraph):
+        raise InvalidQueryError(f"lgraph must be a LabelledGraph, got "
+                                f"{type(lgraph).__name__}", type(lgraph).__name__)
+    if not graph.n_vertices:
+        raise InvalidGraphError("graph has no vertex (is every grid point inside an "
+                                "obstacle?)", repr(graph))
     s, g = _vertex(graph, start, space, "start"), _vertex(graph, goal, space, "goal")
-    if bucket_width is not None and not float(bucket_width) > 0:
-        raise InvalidQueryError(f"bucket_width must be positive, got {bucket_width}",
-                                bucket_width)
-    if max_classes_per_vertex is not None and int(max_classes_per_vertex) < 1:
-        raise InvalidQueryError("max_classes_per_vertex must be a positive number of "
-                                f"classes, got {max_classes_per_vertex}",
-                                max_classes_per_vertex)
+    found: list[HomotopyPath] = []
+    try:
+        yield from _search(graph, s, g, space, solver, heuristic, target, max_cost,
+                           max_classes_per_vertex, bucket_width, progress, lgraph, budget,
+                           found)
+    except SearchBudgetError as e:
+        e.partial = list(found)
+        raise
+
+
+def _search(graph, s, g, space, solver, heuristic, target, max_cost,
+            max_classes_per_vertex, bucket_width, progress, lgraph, budget, found):
+    """Run the checked search of :func:`iter_homotopy_classes`, appending to ``found``."""
     if solver is None:
-        solver = fg.word_problem(space.presentation)
+        left = budget.remaining()
+        if left is None:
+            solver = fg.word_problem(space.presentation)
+        else:
+            budget.check_time()
+            # the front door's default is 2 s of Knuth-Bendix: never more than is left
+            solver = fg.word_problem(space.presentation, budget=min(2.0, left))
+            budget.check_time()
     if solver.presentation.n_generators != space.presentation.n_generators:
         raise InvalidQueryError("the solver's presentation has "
                                 f"{solver.presentation.n_generators} generators, the space's "
@@ -198,9 +266,9 @@ def iter_homotopy_classes(graph, start, goal, space: Space, *, solver: fg.Solver
     if classes.mode == "unproven":
         warnings.warn(f"solver {solver.method!r} is not known to be complete: returned "
                       "classes may repeat (see HomotopyPath.distinct)",
-                      ClassesMayRepeatWarning, stacklevel=2)
+                      ClassesMayRepeatWarning, stacklevel=3)
     if lgraph is None or lgraph.graph is not graph or lgraph.space is not space:
-        lgraph = LabelledGraph(graph, space)
+        lgraph = LabelledGraph(graph, space, check=budget.check_time)
     h = _heuristic(graph, g, heuristic)
     if bucket_width is None:
         _, _, w0, _ = graph.expand(np.array([s], np.int64))
@@ -213,14 +281,15 @@ def iter_homotopy_classes(graph, start, goal, space: Space, *, solver: fg.Solver
         target_id = classes.intern(solver.presentation.word(target))
     search = LiftedSearch(lgraph, s, g, classes, h, skip_identity=(s == g and target is None),
                           max_cost=max_cost, max_classes_per_vertex=max_classes_per_vertex,
-                          delta=bucket_width, progress=progress)
-    found: list[int] = []
+                          delta=bucket_width, progress=progress, budget=budget)
+    ids: list[int] = []
     for c, cost in search:
         if target_id is not None and c != target_id:
             continue
         nodes = search.path(c)
-        path = _make_path(graph, lgraph, classes, solver, nodes, cost, c, found)
-        found.append(c)
+        path = _make_path(graph, lgraph, classes, solver, nodes, cost, c, ids)
+        ids.append(c)
+        found.append(path)
         yield path
         if target_id is not None:
             return
@@ -259,7 +328,19 @@ def _as_graph(graph):
                          f"{type(graph).__name__}", type(graph).__name__)
 
 
+def _check_space(space) -> None:
+    presentation = getattr(space, "presentation", None)
+    if not isinstance(presentation, fg.Presentation) or not callable(
+            getattr(space, "segment_words", None)):
+        raise NotASpaceError("space must have a presentation (an fpgroups.Presentation) "
+                             f"and segment_words (see topo.space.Space), got "
+                             f"{type(space).__name__}", type(space).__name__)
+
+
 def _vertex(graph, where, space: Space, role: str) -> int:
+    if isinstance(where, (bool, np.bool_)):
+        raise InvalidQueryError(f"{role} must be a vertex id or coordinates, got {where!r}",
+                                where)
     if isinstance(where, (int, np.integer)):
         v = int(where)
         if not 0 <= v < graph.n_vertices:
@@ -268,14 +349,14 @@ def _vertex(graph, where, space: Space, role: str) -> int:
         if isinstance(graph, JointGraph) and not graph.is_free([v])[0]:
             raise NotAFreeVertexError(f"{role} vertex {v} puts two robots on one vertex", v)
         return v
-    point = np.asarray(where, dtype=float)
+    point = finite_array(where, role)
+    v = graph.nearest(point)             # (checks the point's dimension first)
     free = getattr(space, "free_points", None)
     if free is not None:
         ok = np.asarray(free(point[None] if point.ndim < 3 else point)).reshape(-1)
         if not ok.all():
             raise NotAFreeVertexError(f"{role} {point.tolist()} is not in the free space "
                                       "(inside an obstacle or a collision)", point.tolist())
-    v = graph.nearest(point)
     near = graph.points([v])[0]
     _, _, w, _ = graph.expand(np.array([v], np.int64))
     reach = 0.5 * (float(w.max()) if w.size else 1.0)

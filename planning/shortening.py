@@ -38,6 +38,7 @@ import fpgroups as fg
 from fpgroups import Word
 from fpgroups.errors import VerificationError
 
+from ._checks import finite_array, positive_int
 from .errors import InvalidPathError
 from .search import HomotopyPath
 
@@ -48,8 +49,14 @@ __all__ = ["shorten", "polyline_length"]
 
 
 def polyline_length(points: np.ndarray) -> float:
-    """Total length; for joint paths (T, N, d) the sum of the robots' lengths."""
-    p = np.asarray(points, dtype=float)
+    """Total length; for joint paths (T, N, d) the sum of the robots' lengths.
+
+    Raises
+    ------
+    InvalidPathError
+        If a coordinate is not finite.
+    """
+    p = finite_array(points, "points", InvalidPathError)
     if p.shape[0] < 2:
         return 0.0
     return float(np.linalg.norm(np.diff(p, axis=0), axis=-1).sum())
@@ -67,7 +74,8 @@ def shorten(path, space: Space, *, solver: fg.Solver | None = None, rounds: int 
     solver : fpgroups.Solver, optional
         Compares words (default ``fg.word_problem(space.presentation)``).
     rounds : int
-        Pull, densify (``densify`` points per segment), pull again: this many times.
+        Pull, densify (``densify`` points per segment), pull again: this many times
+        (a positive integer; ``densify`` an integer >= 0).
 
     Returns
     -------
@@ -76,19 +84,23 @@ def shorten(path, space: Space, *, solver: fg.Solver | None = None, rounds: int 
     Raises
     ------
     InvalidPathError
-        If the path has no point.
+        If the path has no point or a coordinate that is not finite.
+    InvalidQueryError
+        If ``rounds`` or ``densify`` is not an integer in range.
     VerificationError
         If the shortened path's word is not equal to the original's (never expected).
     """
     is_path = isinstance(path, HomotopyPath)
-    pts = np.array(path.points if is_path else path, dtype=float)
+    pts = np.array(finite_array(path.points if is_path else path, "path", InvalidPathError))
     if pts.ndim < 2 or pts.shape[0] < 1:
         raise InvalidPathError(f"a path needs at least one point, got shape {pts.shape}",
                                pts.shape)
+    rounds = positive_int(rounds, "rounds")
+    densify = positive_int(densify, "densify", minimum=0)
     if solver is None:
         solver = fg.word_problem(space.presentation)
     before = _word(space, pts)
-    for r in range(max(1, int(rounds))):
+    for r in range(rounds):
         pts = _pull(pts, space, solver)
         if r < rounds - 1:
             pts = _densify(pts, densify)

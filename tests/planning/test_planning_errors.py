@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import argparse
 import io
+import pickle
 import sys
 
 import numpy as np
@@ -17,8 +18,8 @@ import planning
 import planning.cli
 from planning import (Graph, InvalidGraphError, InvalidPathError, InvalidQueryError,
                       InvalidSpaceError, JointGraph, NotAFreeVertexError, NotAGraphError,
-                      PlanningError, UnreachableError, grid_graph, homotopy_classes,
-                      joint_grid_graph, scenarios, shorten)
+                      NotASpaceError, PlanningError, SearchBudgetError, UnreachableError,
+                      grid_graph, homotopy_classes, joint_grid_graph, scenarios, shorten)
 from planning import batch, plot
 from planning.braid_check import loop_braid
 from planning.errors import __all__ as ERRORS
@@ -27,7 +28,7 @@ from _support.planning_toys import DiskRaySpace
 
 ONE = DiskRaySpace([((3.5, 3.5), 1.2)])
 LEAVES = [InvalidGraphError, NotAGraphError, InvalidQueryError, NotAFreeVertexError,
-          InvalidPathError, InvalidSpaceError, UnreachableError]
+          InvalidPathError, InvalidSpaceError, NotASpaceError, UnreachableError]
 
 
 # -- the hierarchy ----------------------------------------------------------------------
@@ -39,6 +40,19 @@ def test_every_leaf_is_a_planning_fpgroups_and_value_error(leaf):
     assert e.value == 7 and str(e) == "bad thing"
 
 
+@pytest.mark.parametrize("leaf", LEAVES + [PlanningError])
+def test_every_leaf_survives_pickling_with_its_value(leaf):
+    e = pickle.loads(pickle.dumps(leaf("bad thing", [7])))
+    assert type(e) is leaf and str(e) == "bad thing" and e.value == [7]
+
+
+def test_search_budget_error_is_a_budget_error_with_its_partial_result():
+    assert issubclass(SearchBudgetError, PlanningError)
+    assert issubclass(SearchBudgetError, fg.BudgetExceededError)
+    e = pickle.loads(pickle.dumps(SearchBudgetError("out", [1, 2], "max_seconds=1", 1.0)))
+    assert (str(e), e.partial, e.budget, e.value) == ("out", [1, 2], "max_seconds=1", 1.0)
+
+
 def test_not_a_graph_is_also_a_type_error():
     assert issubclass(NotAGraphError, TypeError) and issubclass(NotAGraphError,
                                                                 InvalidGraphError)
@@ -46,7 +60,8 @@ def test_not_a_graph_is_also_a_type_error():
 
 
 def test_errors_are_exported_and_left_fpgroups():
-    assert set(LEAVES) | {PlanningError} == {getattr(planning.errors, n) for n in ERRORS}
+    assert set(LEAVES) | {PlanningError, SearchBudgetError} == {
+        getattr(planning.errors, n) for n in ERRORS}
     assert all(getattr(planning, n) is getattr(planning.errors, n) for n in ERRORS)
     assert set(ERRORS) <= set(planning.__all__)
     for name in ("PlanningError", "UnreachableError"):
