@@ -48,8 +48,10 @@ class Query:
 
     Attributes
     ----------
-    start, goal : array_like
-        Points (snapped to the nearest graph vertex); ``(N, 2)`` for N robots.
+    start, goal : array_like or int
+        Points, ``(N, 2)`` for N robots, or vertex ids: exactly what
+        :func:`planning.homotopy_classes` accepts (points are snapped to the nearest
+        vertex after the same checks: finite, in the free space, near a free vertex).
     k : int
     scenario : str or callable
         A name from :data:`planning.scenarios.SCENARIOS`, or a picklable zero-argument
@@ -78,11 +80,16 @@ def plan_many(queries: Sequence[Query], *, executor: Any = None,
     Returns
     -------
     list of list of HomotopyPath
+        ``[homotopy_classes(graph, q.start, q.goal, space, k=q.k, **options) for q in
+        queries]`` on each query's scenario: the same classes, or the same error.
 
     Raises
     ------
     InvalidQueryError
         For an unknown scenario name or a query that is not a Query.
+    PlanningError
+        The error :func:`planning.homotopy_classes` raises for a query (the first
+        failing query's, as :func:`fpgroups.batch.run_batch` re-raises it).
     """
     queries = list(queries)
     for q in queries:
@@ -208,14 +215,8 @@ def _built(scenario):
 
 
 def _answer(query: Query, options: dict) -> list:
+    # start and goal go to homotopy_classes as given: it snaps them itself, after the
+    # checks (finite, in the free space, near a free vertex) that snapping first skipped
     sc, lgraph, solver = _built(query.scenario)
-    start, goal = (_snap(sc.graph, p) for p in (query.start, query.goal))
-    return homotopy_classes(sc.graph, start, goal, sc.space, k=query.k, solver=solver,
-                            lgraph=lgraph, **options)
-
-
-def _snap(graph, point) -> np.ndarray:
-    point = np.asarray(point, dtype=float)
-    if hasattr(graph, "nearest") and point.ndim == 1:
-        return graph.points([graph.nearest(point)])[0]
-    return point
+    return homotopy_classes(sc.graph, query.start, query.goal, sc.space, k=query.k,
+                            solver=solver, lgraph=lgraph, **options)

@@ -119,7 +119,7 @@ def homotopy_classes(graph, start, goal, space: Space, k: int = 5,
     graph : Graph, JointGraph, or networkx graph with node attribute 'pos'
     start, goal : int (vertex) or coordinates (a point; for robots, an (N, d) array)
         Coordinates (finite numbers) are snapped to the nearest vertex, which must be
-        free; the point itself must be in the free space.
+        free and within one arc's length; the point itself must be in the free space.
     space : Space
         Its ``presentation``, ``segment_words(starts, ends)`` and, to validate start and
         goal given as coordinates, ``free_points`` are used (the topo spaces, or any
@@ -286,6 +286,7 @@ def _search(graph, s, g, space, solver, heuristic, target, max_cost,
     for c, cost in search:
         if target_id is not None and c != target_id:
             continue
+        budget.check_time()
         nodes = search.path(c)
         path = _make_path(graph, lgraph, classes, solver, nodes, cost, c, ids)
         ids.append(c)
@@ -358,15 +359,32 @@ def _vertex(graph, where, space: Space, role: str) -> int:
             raise NotAFreeVertexError(f"{role} {point.tolist()} is not in the free space "
                                       "(inside an obstacle or a collision)", point.tolist())
     near = graph.points([v])[0]
-    _, _, w, _ = graph.expand(np.array([v], np.int64))
-    reach = 0.5 * (float(w.max()) if w.size else 1.0)
-    if np.abs(near - point.reshape(near.shape)).max() > reach + 1e-12:
+    if not _within_an_arc(graph, v, point.reshape(near.shape)):
         raise NotAFreeVertexError(f"{role} {point.tolist()} is not near a free vertex of the "
                                   f"graph (nearest: {near.tolist()})", point.tolist())
     if isinstance(graph, JointGraph) and not graph.is_free([v])[0]:
         raise NotAFreeVertexError(f"{role} {point.tolist()} puts two robots on one vertex",
                                   point.tolist())
     return v
+
+
+def _within_an_arc(graph, v: int, point: np.ndarray) -> bool:
+    """Tell whether every robot of ``point`` is within one arc of its vertex in ``v``.
+
+    One arc: the longest arc leaving the robot's (base) vertex, or half a unit at an
+    isolated vertex. (Half the longest arc in every coordinate, the rule before, refused
+    free points of a hexagonal grid's Voronoi cells, which reach 1/sqrt(3) of an arc.)
+    """
+    base, verts = (graph.base, graph.decode([v])[0]) if isinstance(graph, JointGraph) \
+        else (graph, [v])
+    pts = point.reshape(len(verts), -1)
+    for u, p in zip(verts, pts, strict=True):
+        w = base.weights[base.indptr[u]:base.indptr[u + 1]]
+        reach = float(w.max()) if w.size and w.max() > 0 else 0.5
+        gap = float(np.sqrt(((base.positions[u] - p) ** 2).sum()))
+        if gap > reach * (1 + 1e-12) + 1e-12:
+            return False
+    return True
 
 
 def _heuristic(graph, goal: int, heuristic):
