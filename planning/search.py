@@ -198,7 +198,8 @@ def iter_homotopy_classes(graph, start, goal, space: Space, *, solver: fg.Solver
         Wall-clock budget of the whole call (building the default solver, labelling the
         arcs, searching), a positive number; None (default): no limit. It is kept to
         within a few hundredths of a second: when it runs out, :class:`SearchBudgetError`
-        is raised, carrying the paths found so far (``partial``).
+        is raised, carrying the paths found so far (``partial``). For this lazy iterator
+        the clock starts at the first ``next`` and runs while the caller holds a path.
     max_states : int
         Memory cap of the search: at most this many states (vertex, class), page index
         entries and queued entries, about 50 bytes each (default
