@@ -20,7 +20,7 @@ from concurrent.futures import ThreadPoolExecutor
 import networkx as nx
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import event, given
 from hypothesis import strategies as st
 
 import fpgroups as fg
@@ -293,6 +293,29 @@ def test_plan_many_answers_exactly_what_homotopy_classes_answers():
         [d for d in direct if isinstance(d, list)]
     with pytest.raises(NotAFreeVertexError, match="not in the free space"):
         plan_many(PLANAR_QUERIES[:3], processes=1)
+
+
+def toy_scenario():
+    """A small map for plan_many (module level: plan_many keys its cache by pickle)."""
+    from planning import scenarios
+    space = NotInsideSpace([((3.5, 3.5), 1.2), ((7.0, 2.0), 0.8)])
+    return scenarios.Scenario("toy", "", space, grid_graph((10, 6), connectivity=8,
+                                                           space=space),
+                              np.zeros(2), np.zeros(2), 2)
+
+
+COORD = st.one_of(st.floats(-3.0, 12.0), st.sampled_from([3.5, 7.0, NAN, INF]))
+
+
+@given(st.tuples(COORD, COORD), st.tuples(COORD, COORD), st.integers(0, 3))
+def test_plan_many_equals_homotopy_classes_on_any_query(start, goal, k):
+    sc = toy_scenario()
+    _, _, solver = batch._built(toy_scenario)
+    q = Query(start, goal, k=k, scenario=toy_scenario)
+    direct = _answer_or_error(lambda: homotopy_classes(sc.graph, start, goal, sc.space, k=k,
+                                                       solver=solver))
+    event("refused" if isinstance(direct, tuple) else "planned")
+    assert _answer_or_error(lambda: plan_many([q], processes=1)[0]) == direct
 
 
 # -- item 10: budgets -------------------------------------------------------------------------
