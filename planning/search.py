@@ -205,7 +205,8 @@ def iter_homotopy_classes(graph, start, goal, space: Space, *, solver: fg.Solver
         entries and queued entries, about 50 bytes each (default
         :data:`planning.kernel.DEFAULT_MAX_STATES` = 2^24, under 1 GB). A search that
         would need more raises :class:`SearchBudgetError` (with ``partial``) before
-        allocating it.
+        allocating it; so does a joint graph of more ids than this (the search keeps
+        arrays over all of them).
 
     Raises
     ------
@@ -250,6 +251,10 @@ def iter_homotopy_classes(graph, start, goal, space: Space, *, solver: fg.Solver
 def _search(graph, s, g, space, solver, heuristic, target, max_cost,
             max_classes_per_vertex, bucket_width, progress, lgraph, budget, found):
     """Run the checked search of :func:`iter_homotopy_classes`, appending to ``found``."""
+    if isinstance(graph, JointGraph):
+        # the arc cache and the search keep arrays over every joint id (about 18 bytes
+        # each): up to 2^31 ids would be 38 GB before the first state
+        budget.check_states(graph.n_vertices, "joint vertex ids (arrays of 18 bytes per id)")
     if solver is None:
         left = budget.remaining()
         if left is None:

@@ -419,3 +419,14 @@ def test_the_kernel_counts_its_queue_against_the_cap(pole):
         for _ in search:
             pass
     assert search._queued <= 1 << 12
+
+
+def test_a_joint_graph_of_more_ids_than_max_states_is_refused_before_allocating():
+    from topo import CoordinationSpace
+    space = CoordinationSpace(3)
+    J = joint_grid_graph(grid_graph((7, 7), connectivity=4), 3)      # 117649 ids
+    start = [[4.0, 1.0], [2.0, 2.0], [3.0, 4.0]]
+    goal = [[3.0, 4.0], [2.0, 2.0], [4.0, 1.0]]
+    with pytest.raises(SearchBudgetError, match="117649 joint vertex ids") as e:
+        homotopy_classes(J, start, goal, space, k=1, max_states=100000)
+    assert e.value.partial == [] and e.value.budget == "max_states=100000"
