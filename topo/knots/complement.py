@@ -71,7 +71,12 @@ class LinkComplement(SegmentWords, SpaceBase):
         the tube around ``components[i]``.
     diagram : Diagram
     frame : ndarray (3, 3)
-        Rows ``e1, e2, d``; world point ``p`` has diagram coordinates ``frame @ p``.
+        Rows ``e1, e2, d``; world point ``p`` has diagram coordinates
+        ``frame @ (p - origin)``.
+    origin : ndarray (3,)
+        The local origin of the diagram coordinates (:func:`_local_origin`): the world
+        origin for curves near it, else the centre of the curves' bounding box, so that
+        words do not depend on where the curves are placed.
     radius : float
     rejected : tuple of (direction, reason)
         Projection directions tried and rejected before this one.
@@ -83,11 +88,15 @@ class LinkComplement(SegmentWords, SpaceBase):
 
     dim = 3
 
-    def __init__(self, components, frame, diagram, radius, rejected=(), graph=None):
+    def __init__(self, components, frame, diagram, radius, rejected=(), graph=None,
+                 origin=None):
         self._set("components", tuple(np.array(c, dtype=float) for c in components))
         for c in self.components:
             c.setflags(write=False)
         self._set("frame", frame)
+        origin = np.zeros(3) if origin is None else np.array(origin, dtype=float)
+        origin.setflags(write=False)
+        self._set("origin", origin)
         self._set("diagram", diagram)
         self._set("radius", float(radius))
         self._set("rejected", tuple(rejected))
@@ -134,8 +143,8 @@ class LinkComplement(SegmentWords, SpaceBase):
         world = [np.asarray(c, dtype=float) for c in components]
         segment_table(world)  # validate shapes before trying directions
 
-        def build(frame, d):
-            return Diagram(segment_table([c @ frame.T for c in world]), d)
+        def build(frame, d, origin):
+            return Diagram(segment_table([(c - origin) @ frame.T for c in world]), d)
         return cls._from_builder(world, build, projection, radius, seed, max_tries)
 
     @classmethod
@@ -175,8 +184,11 @@ class LinkComplement(SegmentWords, SpaceBase):
         """
         world = edge_polylines(vertices, edges)  # validates
 
-        def build(frame, d):
-            return GraphDiagram(graph_segment_table(vertices, edges, frame), d)
+        def build(frame, d, origin):
+            local = [(e[0], e[1], np.asarray(e[2], dtype=float).reshape(-1, 3) - origin)
+                     if len(e) == 3 else e for e in edges]
+            return GraphDiagram(graph_segment_table(np.asarray(vertices, dtype=float) - origin,
+                                                    local, frame), d)
         K = cls._from_builder(world, build, projection, radius, seed, max_tries,
                               graph=(np.array(vertices, dtype=float), tuple(edges)))
         return K
@@ -190,17 +202,18 @@ class LinkComplement(SegmentWords, SpaceBase):
             directions = [np.array(_DEFAULT_DIRECTION)] + \
                 [rng.normal(size=3) for _ in range(max_tries - 1)]
         rejected = []
+        origin = _local_origin(world)
         for d in directions:
             frame = projection_frame(d)
             try:
-                diagram = build(frame, d)
+                diagram = build(frame, d, origin)
             except IrregularProjectionError as e:
                 if projection is not None:
                     raise
                 rejected.append((d / np.linalg.norm(d), e.reason))
                 continue
             r = radius if radius is not None else _default_radius(diagram)
-            return cls(world, frame, diagram, r, rejected, graph)
+            return cls(world, frame, diagram, r, rejected, graph, origin)
         raise IrregularProjectionError(
             f"no regular projection in {len(directions)} seeded tries; last reason: "
             f"{rejected[-1][1]}", directions[-1])
@@ -236,7 +249,7 @@ class LinkComplement(SegmentWords, SpaceBase):
         h = 0.5 * (cr.height_over[c] + cr.height_under[c])
         loop = np.c_[p[0] + rho * np.cos(angles), p[1] + rho * np.sin(angles),
                      np.full(n + 1, h)]
-        return loop @ self.frame  # back to world coordinates
+        return loop @ self.frame + self.origin  # back to world coordinates
 
     def _relators(self) -> list[Word]:
         if self.graph is not None:
@@ -411,7 +424,7 @@ class LinkComplement(SegmentWords, SpaceBase):
 
     def _nearest_component(self, a, b) -> int:
         segs = self.diagram.segs
-        a, b = a @ self.frame.T, b @ self.frame.T
+        a, b = self._to_frame(a)[0], self._to_frame(b)[0]
         d = segment_distances(np.tile(a, (segs.n, 1)), np.tile(b, (segs.n, 1)),
                               segs.start, segs.end)
         return segs.component[int(np.argmin(d))]
@@ -429,6 +442,22 @@ class LinkComplement(SegmentWords, SpaceBase):
         return (f"<LinkComplement: {len(self.components)} component(s), {D.n_crossings} "
                 f"crossings, {self.presentation.n_generators} generators, radius "
                 f"{self.radius:.3g}>")
+
+
+def _local_origin(world) -> np.ndarray:
+    """Return the origin of the diagram coordinates for curves ``world`` (item 4 of issue 13).
+
+    Lengths, areas and tolerances are computed from coordinates relative to it, so a curve
+    far from the world origin (offset 1e9 with size 1) loses no precision to cancellation.
+    It is the world origin itself when the curves' bounding box centre is within the box's
+    diameter of it (absolute coordinates then lose at most a bit), else that centre.
+    """
+    pts = np.concatenate([np.asarray(c, dtype=float).reshape(-1, 3) for c in world])
+    lo, hi = pts.min(0), pts.max(0)
+    centre = 0.5 * lo + 0.5 * hi
+    if np.linalg.norm(centre) <= np.linalg.norm(hi - lo):
+        return np.zeros(3)
+    return centre
 
 
 def _default_radius(diagram: Diagram) -> float:

@@ -300,7 +300,7 @@ def vertex_loop(space, v: int, n: int = 24) -> np.ndarray:
     t = 2 * np.pi * np.arange(n + 1) / n
     ring = np.cos(alpha) * w + np.sin(alpha) * (np.cos(t)[:, None] * e1 +
                                                  np.sin(t)[:, None] * e2)
-    return (center + rho * ring) @ space.frame
+    return (center + rho * ring) @ space.frame + space.origin
 
 
 def vertex_clearance(segs: SegmentTable) -> float:

@@ -56,8 +56,14 @@ class SegmentWords:
         return self._tube.free_segments_indexed(self._to_frame(points), tails, heads)
 
     def _to_frame(self, points) -> np.ndarray:
-        """World points ``(N, 3)`` in diagram coordinates (no copy for the z-projection)."""
+        """World points ``(N, 3)`` in diagram coordinates, ``frame @ (p - origin)``.
+
+        No copy for the z-projection about the world origin.
+        """
         p = np.asarray(points, dtype=float).reshape(-1, 3)
+        origin = getattr(self, "origin", None)
+        if origin is not None and origin.any():
+            p = p - origin   # exact for points near the curves (Sterbenz)
         R = self.frame
         if np.array_equal(R, np.eye(3)):
             return p
