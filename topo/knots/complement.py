@@ -34,6 +34,9 @@ alternating knot*, Proc. AMS 30 (1971) (C(4)-T(4), not Dehn completeness: see
 
 from __future__ import annotations
 
+import numbers
+import math
+
 import numpy as np
 
 import fpgroups as fg
@@ -46,7 +49,7 @@ from .crossings import projection_frame, segment_table
 from .diagram import Diagram
 from .spatial_graphs import (GraphDiagram, check_vertex_loops, edge_polylines,
                              graph_segment_table, vertex_clearance)
-from .tubes import TubeIndex, segment_distances
+from .tubes import TubeIndex, close_strand_pairs, segment_distances
 from .wirtinger import dehn_to_wirtinger, wirtinger_presentation
 from .words3d import SegmentWords
 
@@ -98,7 +101,7 @@ class LinkComplement(SegmentWords, SpaceBase):
         origin.setflags(write=False)
         self._set("origin", origin)
         self._set("diagram", diagram)
-        self._set("radius", float(radius))
+        self._set("radius", _validated_radius(radius))
         self._set("rejected", tuple(rejected))
         self._set("graph", graph)
         segs = diagram.segs
@@ -128,15 +131,18 @@ class LinkComplement(SegmentWords, SpaceBase):
             the z-axis is tried first, then directions drawn from ``seed``; rejected
             directions and reasons are kept in :attr:`rejected`.
         radius : float, optional
-            Tube radius; default: 0.4 times the smallest distance between strands at a
-            crossing, at most 2% of the curve's size.
+            Tube radius, a finite positive number; default: 0.4 times the smallest distance
+            between strands at a crossing and between any two points of the curves more
+            than ``pi * radius`` apart along them, at most 2% of the curve's size.
 
         Raises
         ------
         IrregularProjectionError
             No regular projection (given, or found in ``max_tries`` seeded tries).
         InvalidObstacleError
-            Bad polygons, or a radius so large that tubes meet at a crossing.
+            Bad polygons; a radius that is not a finite positive number; a radius so large
+            that the tubes meet (at a crossing, or anywhere two strands come within twice
+            the radius: the message names the segments); curves that touch.
         """
         if isinstance(components, np.ndarray) and components.ndim == 2:
             components = [components]
@@ -195,6 +201,8 @@ class LinkComplement(SegmentWords, SpaceBase):
 
     @classmethod
     def _from_builder(cls, world, build, projection, radius, seed, max_tries, graph=None):
+        if radius is not None:
+            radius = _validated_radius(radius)
         if projection is not None:
             directions = [np.asarray(projection, dtype=float)]
         else:
@@ -375,14 +383,21 @@ class LinkComplement(SegmentWords, SpaceBase):
     def _check_radius(self) -> None:
         D = self.diagram
         cr, segs = D.crossings, D.segs
-        if len(cr) == 0:
-            return
-        gap = segment_distances(segs.start[cr.over], segs.end[cr.over],
-                                segs.start[cr.under], segs.end[cr.under])
-        if np.any(gap <= 2 * self.radius):
-            c = int(np.argmin(gap))
-            raise InvalidObstacleError(f"tube radius {self.radius} too large: the strands at "
-                                       f"crossing {c} are only {gap[c]:.4g} apart")
+        if len(cr):
+            gap = segment_distances(segs.start[cr.over], segs.end[cr.over],
+                                    segs.start[cr.under], segs.end[cr.under])
+            if np.any(gap <= 2 * self.radius):
+                c = int(np.argmin(gap))
+                raise InvalidObstacleError(f"tube radius {self.radius} too large: the strands "
+                                           f"at crossing {c} are only {gap[c]:.4g} apart")
+        # anywhere else: strands within 2 r that are far apart along the curves (issue 13)
+        i, j, d, _ = close_strand_pairs(segs, 2 * self.radius, np.pi * self.radius)
+        if len(d):
+            k = int(np.argmin(d))
+            raise InvalidObstacleError(
+                f"tube radius {self.radius} too large: the tubes overlap, segments {int(i[k])} "
+                f"and {int(j[k])} (0-based, all components in order) are only {d[k]:.4g} "
+                "apart")
 
     def free_points(self, points) -> np.ndarray:
         """Return True for points outside every tube (distance > radius from the curves)."""
@@ -465,9 +480,53 @@ def _default_radius(diagram: Diagram) -> float:
     size = 0.02 * segs.scale
     if segs.node_start is not None:   # spatial graph: room for the loops at the vertices
         size = min(size, 0.2 * vertex_clearance(segs))
-    if len(cr) == 0:
-        return size
-    gap = segment_distances(segs.start[cr.over], segs.end[cr.over],
-                            segs.start[cr.under], segs.end[cr.under])
-    return float(min(size, 0.4 * gap.min()))
+    r = float(size)
+    if len(cr):
+        gap = segment_distances(segs.start[cr.over], segs.end[cr.over],
+                                segs.start[cr.under], segs.end[cr.under])
+        r = float(min(r, 0.4 * gap.min()))
+    # the whole self-distance (issue 13, item 3): the largest r <= size such that no two
+    # points more than pi r apart along the curves are within 2.5 r of each other
+    for _ in range(20):
+        lower = _below_forbidden(r, *close_strand_pairs(segs, 2.5 * r, np.pi * r))
+        if lower == r:
+            return r
+        r = lower
+    # slow convergence (a bend tighter than the tube): every pair at once, then r is exact
+    return _below_forbidden(r, *close_strand_pairs(segs, 2.5 * r, 0.0, np.pi / 2.5))
+
+
+def _below_forbidden(r: float, i, j, d, arc) -> float:
+    """Return the largest radius ``<= r`` that no pair forbids.
+
+    A pair at distance ``d``, ``arc`` apart along the curves, forbids radii in
+    ``[d / 2.5, arc / pi)``.
+
+    Raises
+    ------
+    InvalidObstacleError
+        If two strands far apart along the curves meet (no radius is left).
+    """
+    lo, hi = d / 2.5, arc / np.pi
+    order = np.argsort(-hi, kind="stable")
+    for lo_k, hi_k in zip(lo[order], hi[order], strict=True):  # by upper end, descending
+        if hi_k <= r:
+            break     # no later interval reaches r either
+        if lo_k <= r:
+            r = float(lo_k) * (1 - 1e-9)
+    if not r > 0:
+        k = int(np.argmin(d))
+        raise InvalidObstacleError(f"the curves touch: segments {int(i[k])} and {int(j[k])} "
+                                   "(0-based, all components in order) meet")
+    return r
+
+
+def _validated_radius(radius) -> float:
+    """Return ``radius`` as a float, or raise if it is not a finite positive real number."""
+    if isinstance(radius, bool) or not isinstance(radius, numbers.Real):
+        raise InvalidObstacleError(f"radius must be a finite positive number, got {radius!r}")
+    r = float(radius)
+    if not (math.isfinite(r) and r > 0):
+        raise InvalidObstacleError(f"radius must be a finite positive number, got {radius!r}")
+    return r
 

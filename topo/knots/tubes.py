@@ -18,7 +18,9 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["TubeIndex", "segment_distances", "point_segment_distances"]
+from .crossings import candidate_pairs
+
+__all__ = ["TubeIndex", "segment_distances", "closest_points", "point_segment_distances"]
 
 
 class TubeIndex:
@@ -208,6 +210,15 @@ def point_segment_distances(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.n
 
 def segment_distances(p0, p1, q0, q1) -> np.ndarray:
     """Distance between segments ``p0[k] p1[k]`` and ``q0[k] q1[k]`` (Ericson, RTCD 5.1.9)."""
+    return closest_points(p0, p1, q0, q1)[0]
+
+
+def closest_points(p0, p1, q0, q1) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Return the distance of segments ``p0[k] p1[k]``, ``q0[k] q1[k]`` and its parameters.
+
+    Returns ``(distance, s, t)``: the closest points are ``p0 + s (p1 - p0)`` and
+    ``q0 + t (q1 - q0)``, with ``s, t`` in [0, 1] (Ericson, RTCD 5.1.9).
+    """
     d1, d2, r = p1 - p0, q1 - q0, p0 - q0
     a = np.einsum("ij,ij->i", d1, d1)
     e = np.einsum("ij,ij->i", d2, d2)
@@ -223,4 +234,133 @@ def segment_distances(p0, p1, q0, q1) -> np.ndarray:
         s_hi = np.where(a > 0, np.clip((b - c) / a, 0, 1), 0.0)
     s = np.where(t < 0, s_lo, np.where(t > 1, s_hi, s))
     t = np.clip(t, 0, 1)
-    return np.linalg.norm(p0 + s[:, None] * d1 - (q0 + t[:, None] * d2), axis=1)
+    return np.linalg.norm(p0 + s[:, None] * d1 - (q0 + t[:, None] * d2), axis=1), s, t
+
+
+def close_strand_pairs(segs, reach: float, min_arc: float, arc_per_distance: float = 0.0,
+                       run: int = 64, batch: int = 1 << 20
+                       ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Return the pairs of strands closer than ``reach`` that are far apart along the curves.
+
+    A tube of radius ``r`` overlaps itself where two points of the curves at distance at most
+    ``2 r`` are more than ``pi r`` apart along them (a circle of radius ``r`` or more has no
+    such pair; nearby points of a bend never count). Points of different components (or of
+    graph edges without a common vertex) are infinitely far apart along the curves; two
+    edges of a graph with a common vertex are not compared (they may run side by side into
+    it, as in a thickened graph).
+
+    The curves are cut into runs of consecutive segments (at most ``run`` segments and
+    about ``reach / 4`` long); pairs of runs whose padded boxes are disjoint, or whose
+    points are all within ``min_arc`` of each other along the curve, are skipped whole, so
+    the work follows the pairs that matter, not the sampling density.
+
+    Parameters
+    ----------
+    segs : SegmentTable
+        The curves (closed polygons, or the open chains of a spatial graph).
+    reach : float
+        Report pairs of segments at distance at most ``reach``.
+    min_arc : float
+        ... whose closest points are more than ``min_arc`` apart along the curves ...
+    arc_per_distance : float
+        ... and more than ``arc_per_distance`` times their distance.
+    run, batch : int
+        Segments per run; segment pairs examined at a time (memory is proportional to it).
+
+    Returns
+    -------
+    i, j : ndarray of int
+        Segment indices, ``i < j``, not adjacent.
+    distance, arc : ndarray of float
+        The distance of the closest points, and how far apart along the curves they are.
+    """
+    start, end = segs.start, segs.end
+    n = segs.n
+    length = np.linalg.norm(end - start, axis=1)
+    comp = segs.component
+    cum = np.concatenate([np.zeros(1), np.cumsum(length)])
+    sigma0 = cum[:-1] - cum[segs.first[comp]]          # arc length at each segment's start
+    total = cum[segs.first[1:]] - cum[segs.first[:-1]]  # per component
+    graph = segs.node_start is not None
+    if graph:
+        head = segs.node_start[segs.first[:-1]]
+        tail = segs.node_end[segs.first[1:] - 1]
+        closed = head == tail                           # loop edges
+    else:
+        head = tail = np.full(len(total), -1)
+        closed = np.ones(len(total), dtype=bool)
+    # runs: cut where a component starts, every `run` segments, and every `span` of arc
+    span = max(0.25 * float(reach), 1e-300)
+    local = np.arange(n) - segs.first[comp]
+    cut = (local == 0) | (local % run == 0)
+    cut |= np.r_[True, np.floor(sigma0[1:] / span) != np.floor(sigma0[:-1] / span)]
+    run_start = np.flatnonzero(cut)
+    run_end = np.r_[run_start[1:], n]                   # exclusive
+    lo = np.minimum.reduceat(np.minimum(start, end), run_start)
+    hi = np.maximum.reduceat(np.maximum(start, end), run_start)
+    s_lo, s_hi = cum[run_start] - cum[segs.first[comp[run_start]]], \
+        cum[run_end] - cum[segs.first[comp[run_start]]]
+    # candidate run pairs (A <= B): boxes within reach of each other
+    ra, rb = candidate_pairs(lo[:, :2], hi[:, :2], pad=0.5 * reach)
+    ra, rb = np.r_[ra, np.arange(len(run_start))], np.r_[rb, np.arange(len(run_start))]
+    keep = np.all((lo[ra] - reach <= hi[rb]) & (lo[rb] - reach <= hi[ra]), axis=1)
+    ra, rb = ra[keep], rb[keep]
+    # ... and capsules (the run's chord, widened by its points' largest distance from it)
+    c0, c1 = start[run_start], end[run_end - 1]
+    run_of = np.repeat(np.arange(len(run_start)), run_end - run_start)
+    dev = np.maximum.reduceat(point_segment_distances(start, c0[run_of], c1[run_of]),
+                              run_start)
+    gap_ab = closest_points(c0[ra], c1[ra], c0[rb], c1[rb])[0]
+    keep = gap_ab - dev[ra] - dev[rb] <= reach * (1 + 1e-9) + 1e-300
+    ra, rb = ra[keep], rb[keep]
+    ca, cb = comp[run_start[ra]], comp[run_start[rb]]
+    same = ca == cb
+    a0, b0 = np.minimum(ra, rb), np.maximum(ra, rb)
+    max_gap = s_hi[b0] - s_lo[a0]
+    min_gap = np.maximum(0.0, s_lo[b0] - s_hi[a0])
+    bound = np.where(closed[ca], np.minimum(max_gap, total[ca] - min_gap), max_gap)
+    skip = same & (bound <= min_arc)
+    if graph:   # edges with a common vertex are not compared
+        for vi in (head[ca], tail[ca]):
+            for vj in (head[cb], tail[cb]):
+                skip |= ~same & (vi >= 0) & (vi == vj)
+    ra, rb = ra[~skip], rb[~skip]
+    out = ([], [], [], [])
+    sizes = np.cumsum((run_end - run_start)[ra] * (run_end - run_start)[rb])
+    first = 0
+    while first < len(ra):     # batches of run pairs, about `batch` segment pairs each
+        done = sizes[first - 1] if first else 0
+        last = max(int(np.searchsorted(sizes, done + batch, "right")), first + 1)
+        pa, pb = ra[first:last], rb[first:last]
+        first = last
+        na, nb = (run_end - run_start)[pa], (run_end - run_start)[pb]
+        cnt = na * nb
+        pair = np.repeat(np.arange(len(pa)), cnt)
+        k = np.arange(int(cnt.sum())) - np.repeat(np.cumsum(cnt) - cnt, cnt)
+        i = run_start[pa][pair] + k // nb[pair]
+        j = run_start[pb][pair] + k % nb[pair]
+        keep = (i < j) & ~segs.adjacent(i, j)
+        i, j = i[keep], j[keep]
+        box = np.all((np.minimum(start[i], end[i]) - reach <= np.maximum(start[j], end[j])) &
+                     (np.minimum(start[j], end[j]) - reach <= np.maximum(start[i], end[i])),
+                     axis=1)
+        i, j = i[box], j[box]
+        d, s, t = closest_points(start[i], end[i], start[j], end[j])
+        near = d <= reach
+        i, j, d, s, t = i[near], j[near], d[near], s[near], t[near]
+        a = sigma0[i] + s * length[i]
+        b = sigma0[j] + t * length[j]
+        ci, cj = comp[i], comp[j]
+        gap = np.abs(a - b)
+        arc = np.where(ci != cj, np.inf,
+                       np.where(closed[ci], np.minimum(gap, total[ci] - gap), gap))
+        if graph:
+            for vi in (head[ci], tail[ci]):
+                for vj in (head[cj], tail[cj]):
+                    arc[(ci != cj) & (vi >= 0) & (vi == vj)] = 0.0
+        far = (arc > min_arc) & (arc > arc_per_distance * d)
+        for lst, v in zip(out, (i, j, d, arc), strict=True):
+            lst.append(v[far])
+    if not out[0]:
+        return np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros(0), np.zeros(0)
+    return tuple(np.concatenate(v) for v in out)
