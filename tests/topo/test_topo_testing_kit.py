@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from hypothesis import Phase, assume, find, given, settings
+from hypothesis import Phase, assume, find, given, settings, strategies as st
 
 from topo import CoordinationSpace, LinkComplement, PlanarSpace, TorusSpace
 from topo import testing as topo_testing
@@ -53,10 +53,10 @@ def test_loops_are_closed_and_free(name):
         # the closed slab), so reversal is checked where the reverse is free too
         back = loop[::-1]
         assume(space.free_segments(back[:-1], back[1:]).all())
-        if name in ("planar", "tori", "slab"):  # free groups: words are exact
+        if name in ("planar", "tori", "slab", "robots"):  # letter for letter
             assert space.word(back) == space.word(loop).inverse()
-        # robots and links: words should agree in the group (assert_same_element), but at
-        # tie positions they do not (known topo bugs, the two strict xfails below)
+        # links: the words should agree in the group, but at tie positions they do not
+        # (a known topo bug, the strict xfail below)
 
     check()
 
@@ -137,10 +137,22 @@ ROBOTS_SIMULTANEOUS = np.array([[[0.0, 0.0], [7.94509996e-68, 0.0], [0.0, 1.0]],
                                 [[0.0, 0.0], [7.94509996e-68, 0.0], [0.0, 1.0]]])
 
 
-@pytest.mark.xfail(strict=True, reason="topo bug: CoordinationSpace.word orders simultaneous "
-                   "crossings (robots on one vertical line) differently for a path and its "
-                   "reverse, and the two words are different elements of P_3")
 def test_robots_reversed_loop_through_simultaneous_crossings_has_the_inverse_word():
+    # crossing times 0 and 8e-67 forward became 1.0 and 1.0 backward (1 / (1 + 8e-67)):
+    # ordered alike both ways, the words were different elements of P_3 (issue 13)
     loop = ROBOTS_SIMULTANEOUS
+    assert ROBOTS.word(loop[::-1]) == ROBOTS.word(loop).inverse()
     fg_testing.assert_same_element(ROBOTS.presentation, ROBOTS.word(loop[::-1]),
                                    ROBOTS.word(loop).inverse())
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.lists(st.tuples(st.sampled_from([0.0, 1.0, 0.5, -1.0, 1e-300, 7.9e-68,
+                                                    1 - 2 ** -53, 3.0]),
+                                   st.sampled_from([0.0, 1.0, 0.5, -1.0, 2.0])),
+                         min_size=3, max_size=3), min_size=2, max_size=5))
+def test_robots_reversed_segment_has_the_inverse_letters(points):
+    # robots on one vertical line at tiny or dyadic offsets: simultaneous crossings
+    path = np.array(points)
+    assume(ROBOTS.free_segments(path[:-1], path[1:]).all())
+    assert ROBOTS.word(path[::-1]) == ROBOTS.word(path).inverse()

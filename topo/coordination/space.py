@@ -60,6 +60,23 @@ from .relators import derived_presentation
 __all__ = ["CoordinationSpace", "piece_name"]
 
 
+def _crossing_time_key(d0: np.ndarray, d1: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Return a sort key ``(bucket, value)`` for crossing times ``t* = d0 / (d0 - d1)``.
+
+    The key is exactly reversed when the segment is (``d0`` and ``d1`` swap): ``t*`` is
+    computed from the nearer end, as ``u = d0 / (d0 - d1)`` in the first half (bucket 0,
+    value ``u``) and ``w = d1 / (d1 - d0)`` in the second (bucket 2, value ``-w``), with
+    bucket 1 for ``u == w``. A single quotient rounds differently near the two ends
+    (``1 / (1 + 1e-67)`` is 1.0), which ordered two crossings one way on a segment and
+    the same way on its reverse (issue 13).
+    """
+    u = d0 / (d0 - d1)
+    w = d1 / (d1 - d0)
+    bucket = np.where(u < w, 0, np.where(u > w, 2, 1))
+    value = np.where(u < w, u, np.where(u > w, -w, 0.0))
+    return bucket, value
+
+
 def piece_name(m: int, p: int, sigma: tuple[str, ...], n_robots: int) -> str:
     """Name the generator of U_{m,p/sigma}: ``u12``, ``u13+``, ``u14pm`` (``u1_10`` for N >= 10).
 
@@ -257,7 +274,8 @@ class CoordinationSpace(SpaceBase):
                 bits = 2 * bits + (~right)
             gen = base + bits + 1
             vp = vx[k, j]
-            parts.append((k, np.where(positive, gen, -gen), d0 / (d0 - d1),
+            bucket, when = _crossing_time_key(d0, d1)
+            parts.append((k, np.where(positive, gen, -gen), bucket, when,
                           np.where(positive, 0, 1), np.where(positive, m, -m),
                           -vp, np.where(positive, -p, p)))
         if not parts:
