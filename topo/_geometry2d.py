@@ -9,7 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["points_in_polygon", "points_strictly_in_polygon", "segments_hit_polygon",
+__all__ = ["points_in_polygon", "points_strictly_in_polygon", "segments_hit_polygon", "box_pairs",
+           "closed_segments_meet",
            "segments_cross_boundary", "points_in_disk", "segments_hit_disk", "CHUNK"]
 
 CHUNK = 1 << 16  # segments per block in the (segments x edges) predicates
@@ -147,3 +148,54 @@ def segments_hit_disk(starts: np.ndarray, ends: np.ndarray, center, radius: floa
     t = np.clip(t, 0.0, 1.0)
     closest = a + t[:, None] * ab - c
     return np.einsum("ij,ij->i", closest, closest) <= radius * radius
+
+
+def box_pairs(lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Return the pairs ``i < j`` of closed boxes ``[lo, hi]`` (rows, 2-D) that overlap.
+
+    A sweep over x: the work is proportional to the pairs whose x-intervals overlap.
+
+    Examples
+    --------
+    >>> lo = np.array([[0, 0], [1, 0], [5, 5.]])
+    >>> hi = np.array([[1, 1], [2, 1], [6, 6.]])
+    >>> [p.tolist() for p in box_pairs(lo, hi)]
+    [[0], [1]]
+    """
+    order = np.argsort(lo[:, 0], kind="stable")
+    xs = lo[order, 0]
+    first = np.arange(len(lo)) + 1          # in sorted order: later boxes only
+    last = np.searchsorted(xs, hi[order, 0], "right")
+    counts = np.maximum(last - first, 0)
+    i = np.repeat(np.arange(len(lo)), counts)
+    j = np.repeat(first - np.cumsum(counts) + counts, counts) + np.arange(int(counts.sum()))
+    i, j = order[i], order[j]
+    keep = (lo[i, 1] <= hi[j, 1]) & (lo[j, 1] <= hi[i, 1])
+    i, j = i[keep], j[keep]
+    return np.minimum(i, j), np.maximum(i, j)
+
+
+def closed_segments_meet(a0: np.ndarray, a1: np.ndarray, b0: np.ndarray, b1: np.ndarray
+                         ) -> np.ndarray:
+    """Return True where closed segment ``a0[k] a1[k]`` meets closed segment ``b0[k] b1[k]``.
+
+    Examples
+    --------
+    >>> a0, a1 = np.array([[0, 0.], [0, 0]]), np.array([[2, 2.], [1, 0]])
+    >>> b0, b1 = np.array([[0, 2.], [2, 0]]), np.array([[2, 0.], [3, 0]])
+    >>> closed_segments_meet(a0, a1, b0, b1).tolist()
+    [True, False]
+    """
+    ax, ay, bx, by = a0[:, 0], a0[:, 1], a1[:, 0], a1[:, 1]
+    px, py, qx, qy = b0[:, 0], b0[:, 1], b1[:, 0], b1[:, 1]
+    o1 = np.sign(_orient(ax, ay, bx, by, px, py))
+    o2 = np.sign(_orient(ax, ay, bx, by, qx, qy))
+    o3 = np.sign(_orient(px, py, qx, qy, ax, ay))
+    o4 = np.sign(_orient(px, py, qx, qy, bx, by))
+    hit = (o1 * o2 <= 0) & (o3 * o4 <= 0)
+    collinear = (o1 == 0) & (o2 == 0) & (o3 == 0) & (o4 == 0)
+    overlap = (np.maximum(np.minimum(ax, bx), np.minimum(px, qx))
+               <= np.minimum(np.maximum(ax, bx), np.maximum(px, qx))) \
+        & (np.maximum(np.minimum(ay, by), np.minimum(py, qy))
+           <= np.minimum(np.maximum(ay, by), np.maximum(py, qy)))
+    return hit & (~collinear | overlap)

@@ -26,8 +26,8 @@ import numpy as np
 from fpgroups import Presentation, Word
 
 from ._csr import as_segments, build_csr
-from ._geometry2d import (points_in_disk, points_in_polygon, points_strictly_in_polygon,
-                          segments_hit_disk, segments_hit_polygon)
+from ._geometry2d import (box_pairs, closed_segments_meet, points_in_disk, points_in_polygon,
+                          points_strictly_in_polygon, segments_hit_disk, segments_hit_polygon)
 from .errors import InvalidObstacleError, InvalidPathError
 from .space import SpaceBase
 
@@ -82,8 +82,10 @@ class PlanarSpace(SpaceBase):
     Raises
     ------
     InvalidObstacleError
-        Malformed obstacles, a representative point not inside its obstacle, or rays that
-        intersect.
+        Malformed obstacles, a polygon that is not simple (its edges cross, touch or fold
+        back: the message names the polygon and the edges), obstacles that meet or contain
+        one another (named, with a point they share), a representative point not inside
+        its obstacle, or rays that intersect.
 
     Notes
     -----
@@ -127,6 +129,7 @@ class PlanarSpace(SpaceBase):
             if len(c) != 2 or not r > 0 or not np.isfinite(c).all() or not np.isfinite(r):
                 raise InvalidObstacleError(f"disk {k}: needs a 2-D centre and a positive radius")
             obstacles.append(Disk(c, r))
+        _check_obstacles(obstacles)
         n = len(obstacles)
         if representatives is None:
             reps = np.array([_default_representative(o) for o in obstacles], float).reshape(n, 2)
@@ -291,6 +294,107 @@ class PlanarSpace(SpaceBase):
         Word([])
         """
         return super().word(path)
+
+
+def _check_obstacles(obstacles) -> None:
+    """Raise unless the polygons are simple and no two obstacles meet (issue 13, item 6).
+
+    The even-odd rule of :func:`points_in_polygon` made a pentagram's centre free, and
+    obstacles that meet are one obstacle with two generators (the group would be wrong).
+    Obstacle ``i`` is named by its index (polygons first, then disks), edge ``e`` of a
+    polygon joins its vertices ``e`` and ``e + 1``.
+    """
+    polys = [(i, np.array(o.vertices)) for i, o in enumerate(obstacles) if isinstance(o, Polygon)]
+    for i, v in polys:
+        nxt = np.roll(v, -1, axis=0)
+        same = np.all(v == nxt, axis=1)
+        if same.any():
+            e = int(np.argmax(same))
+            raise InvalidObstacleError(f"polygon {i} is not simple: edge {e} has length 0 "
+                                       f"(vertex {e} repeats at {v[e].tolist()})")
+        prv = np.roll(v, 1, axis=0)   # edges e-1 and e fold back onto each other at vertex e
+        turn = (v[:, 0] - prv[:, 0]) * (nxt[:, 1] - prv[:, 1]) - \
+            (v[:, 1] - prv[:, 1]) * (nxt[:, 0] - prv[:, 0])
+        back = np.einsum("ij,ij->i", prv - v, nxt - v) > 0
+        fold = (turn == 0) & back
+        if fold.any():
+            e = int(np.argmax(fold))
+            raise InvalidObstacleError(f"polygon {i} is not simple: edges {(e - 1) % len(v)} and "
+                                       f"{e} overlap (it folds back at vertex {e}, "
+                                       f"{v[e].tolist()})")
+    if polys:
+        a0 = np.concatenate([v for _, v in polys])
+        a1 = np.concatenate([np.roll(v, -1, axis=0) for _, v in polys])
+        owner = np.concatenate([np.full(len(v), i) for i, v in polys])
+        edge = np.concatenate([np.arange(len(v)) for _, v in polys])
+        size = np.concatenate([np.full(len(v), len(v)) for _, v in polys])
+        p, q = box_pairs(np.minimum(a0, a1), np.maximum(a0, a1))
+        same = owner[p] == owner[q]
+        d = (edge[q] - edge[p]) % size[p]
+        adjacent = same & ((d == 1) | (d == size[p] - 1))
+        p, q = p[~adjacent], q[~adjacent]
+        meet = closed_segments_meet(a0[p], a1[p], a0[q], a1[q])
+        if meet.any():
+            k = int(np.argmax(meet))
+            x, y = int(p[k]), int(q[k])
+            point = _meeting_point(a0[x], a1[x], a0[y], a1[y])
+            if owner[x] == owner[y]:
+                raise InvalidObstacleError(
+                    f"polygon {owner[x]} is not simple: edges {edge[x]} and {edge[y]} meet at "
+                    f"{point}")
+            raise InvalidObstacleError(
+                f"obstacles {owner[x]} and {owner[y]} (polygons) meet: edge {edge[x]} of "
+                f"polygon {owner[x]} and edge {edge[y]} of polygon {owner[y]} at {point}")
+    boxes = np.array([_box(o) for o in obstacles]).reshape(-1, 4)
+    p, q = box_pairs(boxes[:, :2], boxes[:, 2:])
+    for i, j in zip(p.tolist(), q.tolist(), strict=True):
+        A, B = obstacles[i], obstacles[j]
+        if isinstance(A, Disk) and isinstance(B, Disk):
+            if np.hypot(*np.subtract(A.center, B.center)) <= A.radius + B.radius:
+                raise InvalidObstacleError(f"obstacles {i} and {j} (disks) meet")
+            continue
+        if isinstance(A, Disk):
+            i, j, A, B = j, i, B, A
+        va = np.array(A.vertices)
+        if isinstance(B, Disk):
+            hit = segments_hit_disk(va, np.roll(va, -1, axis=0), B.center, B.radius)
+            if hit.any():
+                raise InvalidObstacleError(f"obstacles {i} (polygon) and {j} (disk) meet: edge "
+                                           f"{int(np.argmax(hit))} of polygon {i} meets the disk")
+            if points_in_polygon(np.array([B.center]), va)[0]:
+                raise InvalidObstacleError(f"obstacle {j} (disk) lies inside obstacle {i} "
+                                           "(polygon)")
+            continue
+        vb = np.array(B.vertices)   # boundaries do not meet: one inside the other?
+        if points_in_polygon(va[:1], vb)[0]:
+            raise InvalidObstacleError(f"obstacle {i} (polygon) lies inside obstacle {j} "
+                                       "(polygon)")
+        if points_in_polygon(vb[:1], va)[0]:
+            raise InvalidObstacleError(f"obstacle {j} (polygon) lies inside obstacle {i} "
+                                       "(polygon)")
+
+
+def _box(o) -> tuple[float, float, float, float]:
+    """Return the bounding box ``(xmin, ymin, xmax, ymax)`` of an obstacle."""
+    if isinstance(o, Disk):
+        (x, y), r = o.center, o.radius
+        return (x - r, y - r, x + r, y + r)
+    v = np.array(o.vertices)
+    return (*v.min(0).tolist(), *v.max(0).tolist())
+
+
+def _meeting_point(a, b, c, d) -> list[float]:
+    """Return a point shared by closed segments ``ab`` and ``cd`` (known to meet)."""
+    r, s = b - a, d - c
+    den = r[0] * s[1] - r[1] * s[0]
+    if den != 0:
+        t = ((c[0] - a[0]) * s[1] - (c[1] - a[1]) * s[0]) / den
+        return (a + min(max(t, 0.0), 1.0) * r).tolist()
+    for p in (a, b, c, d):   # collinear overlap: an end point lies on the other segment
+        if closed_segments_meet(p[None], p[None], *(np.array([x]) for x in
+                                ((c, d) if p is a or p is b else (a, b))))[0]:
+            return p.tolist()
+    return a.tolist()
 
 
 def _default_representative(o) -> tuple[float, float]:
