@@ -13,7 +13,7 @@ from hypothesis import Phase, assume, find, given, settings, strategies as st
 from topo import CoordinationSpace, LinkComplement, PlanarSpace, TorusSpace
 from topo import testing as topo_testing
 
-from fpgroups import testing as fg_testing
+from fpgroups import Word, testing as fg_testing
 
 PLANAR = PlanarSpace(disks=[((0.0, 0.0), 1.0), ((4.0, 0.0), 1.0)],
                      polygons=[[(1.5, 2.0), (2.5, 2.0), (2.0, 3.0)]])
@@ -55,8 +55,9 @@ def test_loops_are_closed_and_free(name):
         assume(space.free_segments(back[:-1], back[1:]).all())
         if name in ("planar", "tori", "slab", "robots"):  # letter for letter
             assert space.word(back) == space.word(loop).inverse()
-        # links: the words should agree in the group, but at tie positions they do not
-        # (a known topo bug, the strict xfail below)
+        else:   # links: the words agree in the group
+            fg_testing.assert_same_element(space.presentation, space.word(back),
+                                           space.word(loop).inverse(), solver=LINK_SOLVER)
 
     check()
 
@@ -74,13 +75,36 @@ TREFOIL_BACK_AND_FORTH = np.array([[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [-1.2078838
                                    [0.0, 0.0, 0.0]])
 
 
-@pytest.mark.xfail(strict=True, reason="topo bug: LinkComplement.word's tie rule pushes a "
-                   "segment to its right, so a path and its reverse get words of different "
-                   "nearby paths; here they are different group elements")
 def test_trefoil_reversed_degenerate_loop_has_the_inverse_word():
+    # x = 0 lies in a slab 3e-16 wide beside the crossing at x = -3.3e-16, where the two
+    # strands leaving the crossing were sorted by rounding noise: (-1.2e-140, 0, 0) got the
+    # thin face between them, (0, 0, 0) the central one (issue 13)
     loop = TREFOIL_BACK_AND_FORTH
+    assert TREFOIL.word(loop) == TREFOIL.word(loop[::-1]) == Word()
     fg_testing.assert_same_element(TREFOIL.presentation, TREFOIL.word(loop[::-1]),
                                    TREFOIL.word(loop).inverse(), solver=LINK_SOLVER)
+
+
+def test_trefoil_out_and_back_to_a_point_below_a_curve_vertex_is_trivial():
+    # the far end lies 5.6e-152 beside the strand through the curve's vertex (0, -1, 0):
+    # the crossing's parameter rounded to 1.0 going out (dropped) and to 5e-153 coming
+    # back (kept), so the out-and-back loop had the word u4^-1 u2 (issue 13)
+    loop = np.array([[0.0, 0.0, 0.0], [-5.63628137e-152, -1.0, -1.0], [0.0, 0.0, 0.0]])
+    assert TREFOIL.word(loop) == Word()
+    out, back = loop[:2], loop[1:]
+    assert TREFOIL.word(back) == TREFOIL.word(out).inverse()
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.lists(st.tuples(st.sampled_from([0.0, 1e-300, -5.6e-152, 1.0, -1.0, 0.5]),
+                          st.sampled_from([0.0, -1.0, 1.0, 3.0, -3.0]),
+                          st.sampled_from([0.0, -1.0, 1.0, 2.0])), min_size=2, max_size=4))
+def test_trefoil_reversed_degenerate_paths_have_the_inverse_word(points):
+    # paths through the curve's vertices' verticals, slab boundaries and tiny offsets
+    path = np.array(points)
+    assume(TREFOIL.free_segments(path[:-1], path[1:]).all())
+    fg_testing.assert_same_element(TREFOIL.presentation, TREFOIL.word(path[::-1]),
+                                   TREFOIL.word(path).inverse(), solver=LINK_SOLVER)
 
 
 @pytest.mark.parametrize("name", ADDITIVE)

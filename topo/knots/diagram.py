@@ -30,7 +30,8 @@ import numpy as np
 
 from ..errors import IrregularProjectionError
 from ._faces import crossing_rays, trace_faces
-from .crossings import SegmentTable, _cross, check_regular, find_crossings
+from .crossings import (RELATIVE_TOLERANCE, SegmentTable, _cross, check_regular,
+                        find_crossings)
 
 __all__ = ["Diagram"]
 
@@ -218,7 +219,8 @@ class Diagram:
         mid = 0.5 * (xs[slab] + xs[slab + 1])
         y_mid, _ = self._y_at(sub, mid)
         order = np.lexsort((y_mid, slab))
-        sub, slab = sub[order], slab[order]
+        sub, slab, y_mid = sub[order], slab[order], y_mid[order]
+        self._order_near_ties(sub, slab, y_mid, xs)
         n_slabs = len(xs) - 1
         per = np.bincount(slab, minlength=n_slabs)
         width = max(int(per.max()) if len(per) else 0, 1)
@@ -226,6 +228,40 @@ class Diagram:
         table = np.full((n_slabs, width), -1, dtype=np.int64)
         table[slab, np.arange(len(slab)) - start[slab]] = sub
         self.slab_x, self.slab_table, self.slab_count = xs, table, per
+
+    def _order_near_ties(self, sub: np.ndarray, slab: np.ndarray, y_mid: np.ndarray,
+                         xs: np.ndarray) -> None:
+        """Reorder, in place, neighbours of a slab too close at its middle to be told apart.
+
+        Strands do not cross inside a slab, but in a sliver slab next to a crossing or an
+        x-turn (3e-16 wide beside a crossing at x = -3.3e-16) the two strands leaving the
+        common point differ at mid-slab by less than rounding, and sorting by ``y`` put
+        them in either order: a point there got the thin face between them, and a path
+        and its reverse got different words (issue 13). Such a pair is ordered by their
+        slopes away from the point they share: to its right the steeper strand is above,
+        to its left below.
+        """
+        tol = RELATIVE_TOLERANCE * self.segs.scale
+        for _ in range(8):   # a few bubble passes: near ties come in pairs at a crossing
+            k = np.flatnonzero((slab[1:] == slab[:-1]) & (np.abs(y_mid[1:] - y_mid[:-1]) <= tol))
+            swapped = False
+            for i in k.tolist():
+                a, b = int(sub[i]), int(sub[i + 1])   # a is below b now
+                ends_a = np.array([self.sub_p0[a, :2], self.sub_p1[a, :2]])
+                ends_b = np.array([self.sub_p0[b, :2], self.sub_p1[b, :2]])
+                gaps = np.linalg.norm(ends_a[:, None] - ends_b[None], axis=2)
+                ia, ib = np.unravel_index(int(np.argmin(gaps)), gaps.shape)
+                common_x = 0.5 * (ends_a[ia, 0] + ends_b[ib, 0])
+                mid = 0.5 * (xs[slab[i]] + xs[slab[i] + 1])
+                sa, sb = self._sdy[a], self._sdy[b]
+                if sa == sb:
+                    continue
+                a_above = (sa > sb) if common_x <= mid else (sa < sb)
+                if a_above:
+                    sub[i], sub[i + 1] = b, a
+                    swapped = True
+            if not swapped:
+                return
 
     def _y_at(self, sub: np.ndarray, x: np.ndarray, heights: bool = True):
         """Return y (and height) of sub-segments ``sub`` at abscissae ``x``."""

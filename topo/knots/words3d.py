@@ -19,6 +19,14 @@ nearby path (:func:`_crossing_ties`). The rule depends only on the segment's dir
 splitting a segment at a point away from the crossing keeps its word. A segment *ending*
 at a crossing point is not covered by this rule.
 
+Reversal (issue 13): a segment and its reverse get inverse words. A strand met exactly at
+an end point of the segment is no event at either end (the end's state comes from point
+location); the end test uses the parameter measured from that end, which is the very
+number the reversed segment computes; the strand parameter and the end heights are
+measured from the segment's lexicographically smaller end, and the pieces' faces are
+propagated from that end, so both directions label every piece alike even where point
+location and the events disagree by rounding.
+
 All of it is numpy work over all segments at once (millions of grid edges).
 """
 
@@ -304,20 +312,32 @@ def segment_letters(D, a: np.ndarray, b: np.ndarray, ends=None, pairs=None
     s = segs.end[sj, :2] - segs.start[sj, :2]
     denom = _cross(r, s)
     qp = segs.start[sj, :2] - a[qi, :2]
+    # reversal-exact (issue 13): the end test uses the parameter measured from b, which is
+    # the very number the reversed segment computes from its start; the strand parameter is
+    # measured from the segment's lexicographically smaller end in both directions
+    qb = segs.start[sj, :2] - b[qi, :2]
+    pa, pb = a[qi, :2], b[qi, :2]
+    from_b = (pb[:, 0] < pa[:, 0]) | ((pb[:, 0] == pa[:, 0]) & (pb[:, 1] < pa[:, 1]))
     with np.errstate(divide="ignore", invalid="ignore"):
         t = _cross(qp, s) / denom
-        u = _cross(qp, r) / denom
-    hit = (denom != 0) & (t >= 0) & (t < 1) & (u >= 0) & (u < 1)
+        t_b = _cross(qb, s) / -denom
+        u = np.where(from_b, _cross(qb, -r) / -denom, _cross(qp, r) / denom)
+    hit = (denom != 0) & (t > 0) & (t_b > 0) & (u >= 0) & (u < 1)
     qi, sj, t, u, denom = qi[hit], sj[hit], t[hit], u[hit], denom[hit]
+    t_b, from_b = t_b[hit], from_b[hit]
     piece = D.piece_at(sj, u)
-    t, tie, piece = _crossing_ties(D, a, b, qi, sj, t, denom, piece)
+    t_tied, tie, piece = _crossing_ties(D, a, b, qi, sj, t, denom, piece)
+    t_b = np.where(t_tied != t, 1.0 - t_tied, t_b)
+    t = t_tied
     to_left = denom < 0  # cross(strand, segment) > 0: moving onto the strand's left
     after = np.where(to_left, D.left_face[piece], D.right_face[piece])
-    z_seg = a[qi, 2] + t * (b[qi, 2] - a[qi, 2])
+    before = np.where(to_left, D.right_face[piece], D.left_face[piece])
+    z_seg = np.where(from_b, b[qi, 2] + t_b * (a[qi, 2] - b[qi, 2]),
+                     a[qi, 2] + t * (b[qi, 2] - a[qi, 2]))
     z_strand = segs.start[sj, 2] + u * (segs.end[sj, 2] - segs.start[sj, 2])
     above = z_seg > z_strand
     order = np.lexsort((sj, tie, t, qi))  # ties in t: by the tie rule, then by strand
-    qi, after, above = qi[order], after[order], above[order]
+    qi, after, above, before = qi[order], after[order], above[order], before[order]
     M = len(qi)
     count = np.bincount(qi, minlength=N)
     first_piece = np.cumsum(count + 1) - (count + 1)
@@ -331,6 +351,13 @@ def segment_letters(D, a: np.ndarray, b: np.ndarray, ends=None, pairs=None
     pos = first_piece[qi] + rank
     leave[pos] = above
     entry[pos + 1], face[pos + 1] = above, after
+    # the pieces' faces are propagated from the segment's lexicographically smaller end, so
+    # a segment and its reverse label every piece alike even where point location and the
+    # events disagree by rounding (an end within 1e-152 of a strand; issue 13)
+    seg_from_b = (b[:, 0] < a[:, 0]) | ((b[:, 0] == a[:, 0]) & (b[:, 1] < a[:, 1]))
+    back = seg_from_b[qi]
+    face[pos[back]] = before[back]
+    face[(first_piece + count)[seg_from_b]] = face_b[seg_from_b]
     changed = (face > 0) & (entry != leave)
     letters = np.where(leave, face, -face)[changed]
     owner = np.repeat(np.arange(N), count + 1)[changed]
