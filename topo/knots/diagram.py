@@ -78,6 +78,12 @@ class Diagram:
                 "in this projection; move the components so their projections overlap)",
                 direction)
         self._build_events()
+        lonely = np.flatnonzero(np.diff(self.ev_first) == 0)
+        if C and len(lonely):   # issue 13, item 8: was an IndexError in _build_arcs
+            raise IrregularProjectionError(
+                f"the diagram is not connected: component {int(lonely[0])} has no crossing "
+                "(a split link in this projection; split links, whose group is the free "
+                "product of the parts' groups, are not supported yet)", direction)
         self._build_faces(direction)
         self._build_arcs()
         self._build_slabs()
