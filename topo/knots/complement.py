@@ -34,6 +34,9 @@ alternating knot*, Proc. AMS 30 (1971) (C(4)-T(4), not Dehn completeness: see
 
 from __future__ import annotations
 
+import numbers
+import math
+
 import numpy as np
 
 import fpgroups as fg
@@ -46,7 +49,7 @@ from .crossings import projection_frame, segment_table
 from .diagram import Diagram
 from .spatial_graphs import (GraphDiagram, check_vertex_loops, edge_polylines,
                              graph_segment_table, vertex_clearance)
-from .tubes import TubeIndex, segment_distances
+from .tubes import TubeIndex, close_strand_pairs, segment_distances
 from .wirtinger import dehn_to_wirtinger, wirtinger_presentation
 from .words3d import SegmentWords
 
@@ -71,7 +74,12 @@ class LinkComplement(SegmentWords, SpaceBase):
         the tube around ``components[i]``.
     diagram : Diagram
     frame : ndarray (3, 3)
-        Rows ``e1, e2, d``; world point ``p`` has diagram coordinates ``frame @ p``.
+        Rows ``e1, e2, d``; world point ``p`` has diagram coordinates
+        ``frame @ (p - origin)``.
+    origin : ndarray (3,)
+        The local origin of the diagram coordinates (:func:`_local_origin`): the world
+        origin for curves near it, else the centre of the curves' bounding box, so that
+        words do not depend on where the curves are placed.
     radius : float
     rejected : tuple of (direction, reason)
         Projection directions tried and rejected before this one.
@@ -83,13 +91,17 @@ class LinkComplement(SegmentWords, SpaceBase):
 
     dim = 3
 
-    def __init__(self, components, frame, diagram, radius, rejected=(), graph=None):
+    def __init__(self, components, frame, diagram, radius, rejected=(), graph=None,
+                 origin=None):
         self._set("components", tuple(np.array(c, dtype=float) for c in components))
         for c in self.components:
             c.setflags(write=False)
         self._set("frame", frame)
+        origin = np.zeros(3) if origin is None else np.array(origin, dtype=float)
+        origin.setflags(write=False)
+        self._set("origin", origin)
         self._set("diagram", diagram)
-        self._set("radius", float(radius))
+        self._set("radius", _validated_radius(radius))
         self._set("rejected", tuple(rejected))
         self._set("graph", graph)
         segs = diagram.segs
@@ -119,23 +131,26 @@ class LinkComplement(SegmentWords, SpaceBase):
             the z-axis is tried first, then directions drawn from ``seed``; rejected
             directions and reasons are kept in :attr:`rejected`.
         radius : float, optional
-            Tube radius; default: 0.4 times the smallest distance between strands at a
-            crossing, at most 2% of the curve's size.
+            Tube radius, a finite positive number; default: 0.4 times the smallest distance
+            between strands at a crossing and between any two points of the curves more
+            than ``pi * radius`` apart along them, at most 2% of the curve's size.
 
         Raises
         ------
         IrregularProjectionError
             No regular projection (given, or found in ``max_tries`` seeded tries).
         InvalidObstacleError
-            Bad polygons, or a radius so large that tubes meet at a crossing.
+            Bad polygons; a radius that is not a finite positive number; a radius so large
+            that the tubes meet (at a crossing, or anywhere two strands come within twice
+            the radius: the message names the segments); curves that touch.
         """
         if isinstance(components, np.ndarray) and components.ndim == 2:
             components = [components]
         world = [np.asarray(c, dtype=float) for c in components]
         segment_table(world)  # validate shapes before trying directions
 
-        def build(frame, d):
-            return Diagram(segment_table([c @ frame.T for c in world]), d)
+        def build(frame, d, origin):
+            return Diagram(segment_table([(c - origin) @ frame.T for c in world]), d)
         return cls._from_builder(world, build, projection, radius, seed, max_tries)
 
     @classmethod
@@ -175,14 +190,19 @@ class LinkComplement(SegmentWords, SpaceBase):
         """
         world = edge_polylines(vertices, edges)  # validates
 
-        def build(frame, d):
-            return GraphDiagram(graph_segment_table(vertices, edges, frame), d)
+        def build(frame, d, origin):
+            local = [(e[0], e[1], np.asarray(e[2], dtype=float).reshape(-1, 3) - origin)
+                     if len(e) == 3 else e for e in edges]
+            return GraphDiagram(graph_segment_table(np.asarray(vertices, dtype=float) - origin,
+                                                    local, frame), d)
         K = cls._from_builder(world, build, projection, radius, seed, max_tries,
                               graph=(np.array(vertices, dtype=float), tuple(edges)))
         return K
 
     @classmethod
     def _from_builder(cls, world, build, projection, radius, seed, max_tries, graph=None):
+        if radius is not None:
+            radius = _validated_radius(radius)
         if projection is not None:
             directions = [np.asarray(projection, dtype=float)]
         else:
@@ -190,17 +210,18 @@ class LinkComplement(SegmentWords, SpaceBase):
             directions = [np.array(_DEFAULT_DIRECTION)] + \
                 [rng.normal(size=3) for _ in range(max_tries - 1)]
         rejected = []
+        origin = _local_origin(world)
         for d in directions:
             frame = projection_frame(d)
             try:
-                diagram = build(frame, d)
+                diagram = build(frame, d, origin)
             except IrregularProjectionError as e:
                 if projection is not None:
                     raise
                 rejected.append((d / np.linalg.norm(d), e.reason))
                 continue
             r = radius if radius is not None else _default_radius(diagram)
-            return cls(world, frame, diagram, r, rejected, graph)
+            return cls(world, frame, diagram, r, rejected, graph, origin)
         raise IrregularProjectionError(
             f"no regular projection in {len(directions)} seeded tries; last reason: "
             f"{rejected[-1][1]}", directions[-1])
@@ -236,7 +257,7 @@ class LinkComplement(SegmentWords, SpaceBase):
         h = 0.5 * (cr.height_over[c] + cr.height_under[c])
         loop = np.c_[p[0] + rho * np.cos(angles), p[1] + rho * np.sin(angles),
                      np.full(n + 1, h)]
-        return loop @ self.frame  # back to world coordinates
+        return loop @ self.frame + self.origin  # back to world coordinates
 
     def _relators(self) -> list[Word]:
         if self.graph is not None:
@@ -362,14 +383,21 @@ class LinkComplement(SegmentWords, SpaceBase):
     def _check_radius(self) -> None:
         D = self.diagram
         cr, segs = D.crossings, D.segs
-        if len(cr) == 0:
-            return
-        gap = segment_distances(segs.start[cr.over], segs.end[cr.over],
-                                segs.start[cr.under], segs.end[cr.under])
-        if np.any(gap <= 2 * self.radius):
-            c = int(np.argmin(gap))
-            raise InvalidObstacleError(f"tube radius {self.radius} too large: the strands at "
-                                       f"crossing {c} are only {gap[c]:.4g} apart")
+        if len(cr):
+            gap = segment_distances(segs.start[cr.over], segs.end[cr.over],
+                                    segs.start[cr.under], segs.end[cr.under])
+            if np.any(gap <= 2 * self.radius):
+                c = int(np.argmin(gap))
+                raise InvalidObstacleError(f"tube radius {self.radius} too large: the strands "
+                                           f"at crossing {c} are only {gap[c]:.4g} apart")
+        # anywhere else: strands within 2 r that are far apart along the curves (issue 13)
+        i, j, d, _ = close_strand_pairs(segs, 2 * self.radius, np.pi * self.radius)
+        if len(d):
+            k = int(np.argmin(d))
+            raise InvalidObstacleError(
+                f"tube radius {self.radius} too large: the tubes overlap, segments {int(i[k])} "
+                f"and {int(j[k])} (0-based, all components in order) are only {d[k]:.4g} "
+                "apart")
 
     def free_points(self, points) -> np.ndarray:
         """Return True for points outside every tube (distance > radius from the curves)."""
@@ -411,7 +439,7 @@ class LinkComplement(SegmentWords, SpaceBase):
 
     def _nearest_component(self, a, b) -> int:
         segs = self.diagram.segs
-        a, b = a @ self.frame.T, b @ self.frame.T
+        a, b = self._to_frame(a)[0], self._to_frame(b)[0]
         d = segment_distances(np.tile(a, (segs.n, 1)), np.tile(b, (segs.n, 1)),
                               segs.start, segs.end)
         return segs.component[int(np.argmin(d))]
@@ -431,14 +459,74 @@ class LinkComplement(SegmentWords, SpaceBase):
                 f"{self.radius:.3g}>")
 
 
+def _local_origin(world) -> np.ndarray:
+    """Return the origin of the diagram coordinates for curves ``world`` (item 4 of issue 13).
+
+    Lengths, areas and tolerances are computed from coordinates relative to it, so a curve
+    far from the world origin (offset 1e9 with size 1) loses no precision to cancellation.
+    It is the world origin itself when the curves' bounding box centre is within the box's
+    diameter of it (absolute coordinates then lose at most a bit), else that centre.
+    """
+    pts = np.concatenate([np.asarray(c, dtype=float).reshape(-1, 3) for c in world])
+    lo, hi = pts.min(0), pts.max(0)
+    centre = 0.5 * lo + 0.5 * hi
+    if np.linalg.norm(centre) <= np.linalg.norm(hi - lo):
+        return np.zeros(3)
+    return centre
+
+
 def _default_radius(diagram: Diagram) -> float:
     cr, segs = diagram.crossings, diagram.segs
     size = 0.02 * segs.scale
     if segs.node_start is not None:   # spatial graph: room for the loops at the vertices
         size = min(size, 0.2 * vertex_clearance(segs))
-    if len(cr) == 0:
-        return size
-    gap = segment_distances(segs.start[cr.over], segs.end[cr.over],
-                            segs.start[cr.under], segs.end[cr.under])
-    return float(min(size, 0.4 * gap.min()))
+    r = float(size)
+    if len(cr):
+        gap = segment_distances(segs.start[cr.over], segs.end[cr.over],
+                                segs.start[cr.under], segs.end[cr.under])
+        r = float(min(r, 0.4 * gap.min()))
+    # the whole self-distance (issue 13, item 3): the largest r <= size such that no two
+    # points more than pi r apart along the curves are within 2.5 r of each other
+    for _ in range(20):
+        lower = _below_forbidden(r, *close_strand_pairs(segs, 2.5 * r, np.pi * r))
+        if lower == r:
+            return r
+        r = lower
+    # slow convergence (a bend tighter than the tube): every pair at once, then r is exact
+    return _below_forbidden(r, *close_strand_pairs(segs, 2.5 * r, 0.0, np.pi / 2.5))
+
+
+def _below_forbidden(r: float, i, j, d, arc) -> float:
+    """Return the largest radius ``<= r`` that no pair forbids.
+
+    A pair at distance ``d``, ``arc`` apart along the curves, forbids radii in
+    ``[d / 2.5, arc / pi)``.
+
+    Raises
+    ------
+    InvalidObstacleError
+        If two strands far apart along the curves meet (no radius is left).
+    """
+    lo, hi = d / 2.5, arc / np.pi
+    order = np.argsort(-hi, kind="stable")
+    for lo_k, hi_k in zip(lo[order], hi[order], strict=True):  # by upper end, descending
+        if hi_k <= r:
+            break     # no later interval reaches r either
+        if lo_k <= r:
+            r = float(lo_k) * (1 - 1e-9)
+    if not r > 0:
+        k = int(np.argmin(d))
+        raise InvalidObstacleError(f"the curves touch: segments {int(i[k])} and {int(j[k])} "
+                                   "(0-based, all components in order) meet")
+    return r
+
+
+def _validated_radius(radius) -> float:
+    """Return ``radius`` as a float, or raise if it is not a finite positive real number."""
+    if isinstance(radius, bool) or not isinstance(radius, numbers.Real):
+        raise InvalidObstacleError(f"radius must be a finite positive number, got {radius!r}")
+    r = float(radius)
+    if not (math.isfinite(r) and r > 0):
+        raise InvalidObstacleError(f"radius must be a finite positive number, got {radius!r}")
+    return r
 
