@@ -10,8 +10,10 @@ The methods are tried in the order of :data:`METHODS` (a registry of named build
    added (:class:`~fpgroups.rewriting.RewritingSolver`, through an
    :class:`~fpgroups.solvers.IsomorphicSolver` when the system is for another
    presentation);
-3. ``dehn``: Dehn's algorithm when proven complete (C'(1/6), or a hypothesis the caller
-   names that :func:`~fpgroups.dehn.check_dehn` could not refute);
+3. ``dehn``: Dehn's algorithm when proven complete (C'(1/6)); with ``dehn_hypothesis=``,
+   a hypothesis the caller names that :func:`~fpgroups.dehn.check_dehn` could not refute
+   gives Dehn's algorithm with the hypothesis recorded and ``complete=None`` (assumed,
+   never reported complete);
 4. ``dehn-incomplete``: Dehn's algorithm with ``complete=None`` and an
    :class:`~fpgroups.solvers.IncompleteSolverWarning`.
 
@@ -228,12 +230,14 @@ def _knuth_bendix_method(P: Presentation, budget: float = 2.0, processes: int = 
 
 
 def _dehn_method(P: Presentation, dehn_hypothesis: str | None = None, **_) -> Solver | None:
-    """Dehn's algorithm when proven complete on P, else None.
+    """Dehn's algorithm when proven complete on P, or assumed by the caller's opt-in; else None.
 
-    Proven means C'(1/6) (checked by :class:`~fpgroups.dehn.DehnSolver` itself), or a
+    Proven means C'(1/6) (checked by :class:`~fpgroups.dehn.DehnSolver` itself). A
     hypothesis the caller names (``dehn_hypothesis=...``) that ``check_dehn`` could not
-    refute. The counterexample search is not run otherwise: it can only refute, never
-    prove, so it would cost time and change nothing.
+    refute gives a solver with ``hypothesis`` recorded and ``complete=None``: the caller
+    opted into the assumption, and no answer claims more than Dehn's algorithm proves (True
+    when it reduces a word to 1, None otherwise). The counterexample search is not run
+    without a hypothesis: it can only refute, never prove.
     """
     solver = DehnSolver(P)
     if solver.complete is True:
@@ -241,10 +245,10 @@ def _dehn_method(P: Presentation, dehn_hypothesis: str | None = None, **_) -> So
     if dehn_hypothesis is None:
         return None
     report = check_dehn(P, hypothesis=dehn_hypothesis, max_seconds=2.0)
-    if report.complete is True:
-        return DehnSolver(P, certificate=f"{dehn_hypothesis} (not refuted by check_dehn: "
-                                         f"{report.reason})")
-    return None
+    if report.complete is False:
+        return None
+    return DehnSolver(P, hypothesis=f"{dehn_hypothesis} (not refuted by check_dehn: "
+                                    f"{report.reason})")
 
 
 def _dehn_incomplete(P: Presentation, **_) -> Solver | None:

@@ -406,8 +406,11 @@ class Word:
         True
         """
         core = self.cyclically_reduce()
-        candidates = list(core.cyclic_permutations()) + list(core.inverse().cyclic_permutations())
-        return min(candidates, key=Word.shortlex_key)
+        if not core:
+            return core
+        forward = _least_rotation(core._letters)
+        backward = _least_rotation(core.inverse()._letters)
+        return Word._from_reduced(min(forward, backward))
 
     # -- statistics and search ------------------------------------------------------
     def exponent_sum(self, generator: int) -> int:
@@ -501,6 +504,34 @@ class Word:
 
 
 _EMPTY = Word._from_reduced(())
+
+
+def _least_rotation(t: tuple) -> tuple:
+    """Return the lexicographically least rotation of ``t`` in linear time (Booth's algorithm).
+
+    Examples
+    --------
+    >>> _least_rotation((3, 1, 2, 1, 1))
+    (1, 1, 3, 1, 2)
+    """
+    n = len(t)
+    doubled = t + t
+    fail = [-1] * (2 * n)
+    k = 0
+    for j in range(1, 2 * n):
+        x = doubled[j]
+        i = fail[j - k - 1]
+        while i != -1 and x != doubled[k + i + 1]:
+            if x < doubled[k + i + 1]:
+                k = j - i - 1
+            i = fail[i]
+        if x != doubled[k + i + 1]:   # here i == -1
+            if x < doubled[k]:        # k + i + 1 == k
+                k = j
+            fail[j - k] = -1
+        else:
+            fail[j - k] = i + 1
+    return doubled[k:k + n]
 
 
 def letter_runs(letters: Sequence[int]) -> list[tuple[int, int]]:

@@ -9,8 +9,13 @@ reduction takes time linear in the length of the word (times the longest relator
 
 Dehn's algorithm always returns a word equal to its input in the group. It decides the
 word problem only for some presentations (exactly the hyperbolic groups have one); the
-solver says ``complete=True`` only with a certificate: C'(1/6) small cancellation
-(Greendlinger's lemma) or a hypothesis the caller names and vouches for. Every reduction
+solver says ``complete=True`` only with a certificate it checked itself: C'(1/6) small
+cancellation (Greendlinger's lemma); a caller's hypothesis is recorded, never believed.
+
+Long relators: the automaton holds every more-than-half prefix of every rotation (about
+``n^2`` states for a relator of length ``n``), so beyond :data:`AUTOMATON_MAX_STATES` the
+solver matches by rolling hashes of the ``n//2 + 1`` letters on top of the stack instead
+(memory linear in the relators, the same replacements). Every reduction
 can be traced, and the trace is an explicit :class:`~fpgroups.proofs.Consequence`: a
 proof, checkable by free reduction alone, that the input times the inverse of the output
 is trivial.
@@ -37,7 +42,7 @@ from __future__ import annotations
 from collections import deque
 from dataclasses import dataclass
 
-from ..errors import SolverError
+from ..errors import NotProvenError, SolverError
 from ..presentation import Presentation, WordInput
 from ..proofs import Consequence, Factor
 from ..solvers.base import Solver
@@ -120,18 +125,27 @@ class DehnSolver(Solver):
     ----------
     presentation : Presentation
     certificate : str, optional
-        A named hypothesis the caller vouches for that makes Dehn's algorithm complete on
-        this presentation (for example ``"hyperbolic: checked with another tool"``). Without
-        it the solver is complete only when :func:`~fpgroups.dehn.cancellation` proves
-        C'(1/6). A group with a complete Dehn presentation is hyperbolic, so no hypothesis
-        can make it complete for Z^2, Z x F2, braid groups or any nontrivial knot group
-        (they contain Z^2); Weinbaum's theorem on alternating diagrams gives C(4)-T(4), a
+        A claim of completeness that the solver verifies itself: it is accepted only when
+        :func:`~fpgroups.dehn.cancellation.small_cancellation` proves C'(1/6) (the stored
+        certificate is then the library's own theorem), and refused with
+        :class:`~fpgroups.errors.NotProvenError` otherwise. No caller's word makes the
+        solver complete.
+    hypothesis : str, optional
+        A named hypothesis the caller vouches for (e.g. ``"hyperbolic: checked with another
+        tool"``). It is recorded in :attr:`hypothesis` and changes nothing else: a
+        hypothesis is not a proof, so ``complete`` stays None unless C'(1/6) is proven
+        here. A group with a complete Dehn presentation is hyperbolic, so no hypothesis
+        could be true for Z^2, Z x F2, braid groups or any nontrivial knot group (they
+        contain Z^2); Weinbaum's theorem on alternating diagrams gives C(4)-T(4), a
         solvable word problem, not Dehn completeness.
 
     Attributes
     ----------
     complete : True or None
-        True only with a certificate; then a nonempty reduction proves non-triviality.
+        True only when C'(1/6) is proven here; then a nonempty reduction proves
+        non-triviality.
+    hypothesis : str or None
+        The caller's unproven hypothesis, recorded (never reported as ``complete``).
 
     Examples
     --------
@@ -141,21 +155,28 @@ class DehnSolver(Solver):
     (None, Word([2]))
     >>> s.is_identity("a^2 b^2 a^-2 b^-2") is None    # trivial, but Dehn cannot see it
     True
+    >>> assumed = DehnSolver(fg.examples.get("Z2").presentation, hypothesis="hyperbolic")
+    >>> assumed.complete, assumed.hypothesis        # recorded, not believed
+    (None, 'hyperbolic')
     """
 
     canonical = False
     method = "dehn"
 
-    def __init__(self, presentation: Presentation, certificate: str | None = None):
+    def __init__(self, presentation: Presentation, certificate: str | None = None, *,
+                 hypothesis: str | None = None):
         super().__init__(presentation)
-        if certificate is not None and (not isinstance(certificate, str) or not certificate):
-            raise SolverError(f"a Dehn certificate must be a nonempty name, got {certificate!r}")
-        self._automaton = _Automaton(presentation)
-        self._certificate = certificate
-        if certificate is None:
-            report = small_cancellation(presentation)
-            if report.dehn_complete:
-                self._certificate = report.dehn_certificate
+        for name, value in (("certificate", certificate), ("hypothesis", hypothesis)):
+            if value is not None and (not isinstance(value, str) or not value):
+                raise SolverError(f"a Dehn {name} must be a nonempty name, got {value!r}")
+        self._automaton = _matcher(presentation)
+        self.hypothesis = hypothesis
+        self._certificate = _proven_certificate(presentation)
+        if certificate is not None and self._certificate is None:
+            raise NotProvenError(
+                f"DehnSolver cannot verify the certificate {certificate!r} for {presentation}: "
+                "only C'(1/6) small cancellation, checked here, makes it complete; pass "
+                "hypothesis= to record an unproven assumption (complete stays None)")
         self.complete = True if self._certificate is not None else None
 
     @property
@@ -270,7 +291,7 @@ def dehn_method(P: Presentation, **options) -> DehnSolver | None:
     >>> dehn_method(fg.examples.get("Z2").presentation) is None
     True
     """
-    solver = DehnSolver(P, certificate=options.get("certificate"))
+    solver = DehnSolver(P)
     return solver if solver.complete else None
 
 
@@ -428,3 +449,183 @@ def symmetrized_with_provenance(P: Presentation) -> list[tuple[Word, int, int, W
                 if z not in seen:
                     seen[z] = (z, i, e, u * Word._from_reduced(t[:p]))
     return list(seen.values())
+
+
+#: Largest Aho-Corasick automaton built (estimated states: ``2 n^2`` per relator of length
+#: ``n``); bigger presentations are matched by :class:`_HashMatcher` (linear memory).
+AUTOMATON_MAX_STATES = 200_000
+
+#: Largest symmetrized relator set (in letters, ``2 n^2`` per relator of length ``n``) whose
+#: small cancellation conditions the solver computes; beyond it C'(1/6) is not checked and
+#: the solver is not complete (nothing proven, memory kept linear in the input).
+SMALL_CANCELLATION_MAX_LETTERS = 2_000_000
+
+
+def _symmetrized_size(P: Presentation) -> int:
+    """Return ``sum 2 n^2`` over the relators' cores (letters of R*, states of the automaton)."""
+    return sum(2 * len(r.cyclically_reduce()) ** 2 for r in P.relators)
+
+
+def _proven_certificate(P: Presentation) -> str | None:
+    """Return the C'(1/6) certificate when small cancellation proves it here, else None."""
+    if _symmetrized_size(P) > SMALL_CANCELLATION_MAX_LETTERS:
+        return None
+    report = small_cancellation(P)
+    return report.dehn_certificate if report.dehn_complete else None
+
+
+def _matcher(P: Presentation, force_hash: bool = False) -> _Automaton | _HashMatcher:
+    """Return the Aho-Corasick automaton when it is small enough, else the hash matcher."""
+    if force_hash or _symmetrized_size(P) > AUTOMATON_MAX_STATES:
+        return _HashMatcher(P)
+    return _Automaton(P)
+
+
+_MOD = (1 << 61) - 1
+_BASE = 1_000_003
+
+
+def _period(t: tuple) -> int:
+    """Return the least p such that ``t`` is a power of ``t[:p]`` (prefix function, linear)."""
+    n = len(t)
+    fail = [0] * n
+    k = 0
+    for i in range(1, n):
+        while k and t[i] != t[k]:
+            k = fail[k - 1]
+        if t[i] == t[k]:
+            k += 1
+        fail[i] = k
+    p = n - fail[-1] if n else 1
+    return p if n % p == 0 else n
+
+
+class _HashMatcher:
+    """Dehn matching in memory linear in the relators, by rolling hashes.
+
+    The stack never holds a match and grows one letter at a time, so a match, when one
+    appears, ends at the top and has the least length ``n//2 + 1`` of its relator's
+    patterns (a longer one would contain an earlier match). So it suffices to look up the
+    hash of the top ``n//2 + 1`` letters, for each relator length ``n``, among the hashes
+    of the cyclic subwords of that length of the relators and their inverses; every hit
+    is verified letter by letter, so a collision costs time, never a wrong step. The
+    replacements are those of :class:`_Automaton` (longest pattern, then shortest
+    replacement, then the first relator).
+    """
+
+    def __init__(self, P: Presentation):
+        self.offset = P.n_generators + 1
+        self.max_length = 0
+        self.bases: list[tuple[int, int, tuple, Word]] = []   # (i, e, core letters, u)
+        tables: dict[int, dict[int, list[tuple[int, int]]]] = {}
+        for i, r in enumerate(P.relators):
+            u, core = r.cyclic_decomposition()
+            n = len(core)
+            if not n:
+                continue
+            self.max_length = max(self.max_length, n)
+            k = n // 2 + 1
+            table = tables.setdefault(k, {})
+            bk = pow(_BASE, k, _MOD)
+            for e, base in ((1, core), (-1, core.inverse())):
+                t = base.letters
+                b = len(self.bases)
+                self.bases.append((i, e, t, u))
+                doubled = t + t[:k]
+                h = 0
+                for x in doubled[:k]:
+                    h = (h * _BASE + x + self.offset) % _MOD
+                for p in range(_period(t)):
+                    table.setdefault(h, []).append((b, p))
+                    h = (h * _BASE + doubled[p + k] + self.offset - bk *
+                         (doubled[p] + self.offset)) % _MOD
+        self.levels = [(k, pow(_BASE, k, _MOD), tables[k]) for k in sorted(tables, reverse=True)]
+
+    def _hit(self, letters, end: int, prefix: list[int], longest: int | None = None
+             ) -> tuple | None:
+        """Return the match ending just before ``end`` (a verified table entry), or None.
+
+        Matches longer than ``longest`` (when given) are ignored.
+        """
+        for k, bk, table in self.levels:
+            if end < k or (longest is not None and k > longest):
+                continue
+            found = table.get((prefix[end] - prefix[end - k] * bk) % _MOD)
+            if found is None:
+                continue
+            best = None
+            for b, p in found:
+                t = self.bases[b][2]
+                n = len(t)
+                if best is not None and n >= len(self.bases[best[0]][2]):
+                    continue
+                if all(letters[end - k + j] == t[(p + j) % n] for j in range(k)):
+                    best = (b, p)
+            if best is not None:
+                return (k, *best)
+        return None
+
+    def _match(self, k: int, b: int, p: int, tracing: bool) -> tuple:
+        """Return the match tuple of :class:`_Automaton` for rotation ``p`` of base ``b``."""
+        i, e, t, u = self.bases[b]
+        z = t[p:] + t[:p]
+        repl = tuple(-x for x in reversed(z[k:]))
+        h = u * Word._from_reduced(t[:p]) if tracing else None
+        return (k, repl, i, e, h, z)
+
+    def run(self, letters, steps: list | None) -> list[int]:
+        """Dehn-reduce ``letters`` (freely reduced or not); append Replacements to ``steps``."""
+        offset = self.offset
+        stack: list[int] = []
+        prefix = [0]
+        pending = list(reversed(letters))
+        pop = pending.pop
+        while pending:
+            x = pop()
+            if stack and stack[-1] == -x:
+                stack.pop()
+                prefix.pop()
+                continue
+            stack.append(x)
+            prefix.append((prefix[-1] * _BASE + x + offset) % _MOD)
+            hit = self._hit(stack, len(stack), prefix)
+            if hit is not None:
+                match = self._match(*hit, steps is not None)
+                k, repl = match[0], match[1]
+                if steps is not None:
+                    steps.append(_replacement(stack, match))
+                del stack[-k:]
+                del prefix[-k:]
+                pending.extend(reversed(repl))
+        return stack
+
+    def _prefixes(self, letters) -> list[int]:
+        prefix = [0]
+        for x in letters:
+            prefix.append((prefix[-1] * _BASE + x + self.offset) % _MOD)
+        return prefix
+
+    def find(self, letters) -> tuple[int, int] | None:
+        """First (leftmost-ending) match in a freely reduced word: (start, length)."""
+        prefix = self._prefixes(letters)
+        for end in range(1, len(letters) + 1):
+            hit = self._hit(letters, end, prefix)
+            if hit is not None:
+                return (end - hit[0], hit[0])
+        return None
+
+    def seam_match(self, core) -> int:
+        """Start of a match crossing the end of the cyclic word ``core`` (no match inside).
+
+        Returns -1 when there is none. Matches longer than ``core`` are ignored.
+        """
+        n = len(core)
+        if n == 0:
+            return -1
+        extended = tuple(core) + tuple(core[: min(n - 1, self.max_length - 1)])
+        prefix = self._prefixes(extended)
+        for end in range(n + 1, len(extended) + 1):
+            hit = self._hit(extended, end, prefix, longest=n)
+            if hit is not None and end - hit[0] < n:
+                return end - hit[0]
+        return -1

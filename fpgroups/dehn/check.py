@@ -1,7 +1,8 @@
 """Is Dehn's algorithm complete for a presentation? A proof, a counterexample, or "unknown".
 
-:func:`check_dehn` answers ``complete=True`` only with a theorem (C'(1/6), or no relators)
-or a hypothesis the caller names and vouches for; ``complete=False`` only with a
+:func:`check_dehn` answers ``complete=True`` only with a theorem it checked (C'(1/6), or no
+relators); a hypothesis the caller names is recorded in ``hypothesis`` and, when the search
+does not refute it, leaves ``complete=None`` (assumed, not proven); ``complete=False`` only with a
 counterexample: a word proven trivial (by an explicit product of conjugates of relators,
 checked here by free reduction, or by a rewriting system from Knuth-Bendix completion that
 rewrites it to 1: ``proof_kind`` says which) that Dehn's algorithm leaves nonempty; and ``None``
@@ -60,12 +61,12 @@ class DehnCheck:
     ----------
     presentation : Presentation
     complete : True, False or None
-        True: proven (or certified) complete; False: a counterexample is proven; None:
-        nothing proven.
+        True: proven complete (by a theorem checked here); False: a counterexample is
+        proven; None: nothing proven (a caller's hypothesis included).
     reason : str
         The theorem, the hypothesis, the counterexample's story, or how far the search went.
     certificate : str or None
-        The theorem or hypothesis behind ``complete=True``.
+        The theorem behind ``complete=True`` (never a caller's hypothesis).
     counterexample : Word or None
         A trivial word that Dehn's algorithm does not reduce to the empty word.
     proof : Consequence or None
@@ -82,6 +83,10 @@ class DehnCheck:
     system : RewritingSystem or None
         For ``proof_kind='rewriting'``: the system found by Knuth-Bendix completion (its
         ordering and rules are in ``to_dict()``); every rule is derived from the relators.
+    hypothesis : str or None
+        The caller's hypothesis, recorded; with ``complete=None`` it was not refuted (an
+        assumption the caller may act on, not a proof), with ``complete=False`` it is
+        refuted by the counterexample.
     """
 
     presentation: Presentation
@@ -95,6 +100,7 @@ class DehnCheck:
     searched: dict = field(default_factory=dict, compare=False)
     proof_kind: str | None = None
     system: Any = field(default=None, compare=False)
+    hypothesis: str | None = None
 
     def summary(self) -> str:
         """Human-readable verdict with the certificate or the counterexample."""
@@ -124,7 +130,8 @@ class DehnCheck:
         """JSON-friendly form (words as text)."""
         P = self.presentation
         out = {"presentation": str(P), "complete": self.complete, "reason": self.reason,
-               "certificate": self.certificate, "searched": dict(self.searched)}
+               "certificate": self.certificate, "hypothesis": self.hypothesis,
+               "searched": dict(self.searched)}
         if self.counterexample is not None:
             out.update(counterexample=P.format(self.counterexample),
                        dehn_output=P.format(self.dehn_output), cyclic=self.cyclic,
@@ -153,10 +160,12 @@ def check_dehn(P: Presentation, max_length: int = 12, max_seconds: float = 5.0,
         Time budget of the search (checked between candidates, every 1024 enumerated
         words, and inside Knuth-Bendix completion).
     hypothesis : str, optional
-        A named hypothesis the caller certifies (e.g. ``"hyperbolic: checked with
-        another tool"``). It is reported as the certificate unless the search proves a
-        counterexample, which refutes it (as it refutes the common misreading of
-        Weinbaum's theorem for knot diagrams: knot groups contain Z^2).
+        A named hypothesis the caller vouches for (e.g. ``"hyperbolic: checked with
+        another tool"``). It is recorded in ``hypothesis`` and never makes
+        ``complete`` True: not refuted, the verdict is ``complete=None`` with a reason
+        saying it is assumed; a proven counterexample refutes it (as it refutes the
+        common misreading of Weinbaum's theorem for knot diagrams: knot groups contain
+        Z^2).
     max_candidates : int
         Cap on the number of trivial words tried (the diagram search's first phase gets
         half of it).
@@ -175,8 +184,7 @@ def check_dehn(P: Presentation, max_length: int = 12, max_seconds: float = 5.0,
     SolverError
         If ``P`` is not a Presentation or a bound is not positive.
     BudgetExceededError
-        With ``on_budget='raise'``, as above (a ``hypothesis`` is then not reported as the
-        certificate either: the search did not finish).
+        With ``on_budget='raise'``, as above.
 
     .. warning:: Whether Dehn's algorithm is complete is undecidable in general: the
        search is bounded by ``max_seconds`` and ``max_candidates`` and may end with
@@ -237,7 +245,8 @@ def check_dehn(P: Presentation, max_length: int = 12, max_seconds: float = 5.0,
         if hypothesis:
             reason += f"; this refutes the supplied hypothesis {hypothesis!r}"
         return DehnCheck(P, False, reason, counterexample=word, proof=proof, dehn_output=out,
-                         cyclic=cyclic, searched=stats, proof_kind=kind, system=system)
+                         cyclic=cyclic, searched=stats, proof_kind=kind, system=system,
+                         hypothesis=hypothesis)
     ran_out = search.stopped_by in ("time", "max_candidates")
     if on_budget == "raise" and ran_out:
         budget = (f"max_seconds={max_seconds}" if search.stopped_by == "time" else
@@ -245,11 +254,12 @@ def check_dehn(P: Presentation, max_length: int = 12, max_seconds: float = 5.0,
         partial = _unknown(P, search, stats, max_length)
         raise budget_exceeded(f"check_dehn proved nothing within its budget ({budget}): "
                               f"{partial.reason}", partial, budget)
+    unknown = _unknown(P, search, stats, max_length)
     if hypothesis:
-        return DehnCheck(P, True, f"by the caller's hypothesis {hypothesis!r} (not proven "
-                         f"here; no counterexample among {stats['candidates']} trivial words)",
-                         certificate=hypothesis, searched=stats)
-    return _unknown(P, search, stats, max_length)
+        return DehnCheck(P, None, f"assumed by the caller's hypothesis {hypothesis!r}, not "
+                         f"proven here (no counterexample among {stats['candidates']} trivial "
+                         f"words); {unknown.reason}", searched=stats, hypothesis=hypothesis)
+    return unknown
 
 
 def _unknown(P: Presentation, search: DehnSearch, stats: dict, max_length: int) -> DehnCheck:

@@ -11,8 +11,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import fpgroups as fg
-from fpgroups.dehn.algorithm import (TREFOIL_DEHN, DehnSolver, dehn_method,
-                                     symmetrized_with_provenance)
+from fpgroups.dehn.algorithm import (TREFOIL_DEHN, DehnSolver, _Automaton, _HashMatcher,
+                                     dehn_method, symmetrized_with_provenance)
 from fpgroups.words import Word
 
 from _support.data import DATA
@@ -158,9 +158,27 @@ def test_complete_only_with_a_certificate():
         assert SOLVERS[name].certificate is None
     P = fg.examples.get("Z2").presentation
     assert DehnSolver(P).is_identity("a^2 b^2 a^-2 b^-2") is None      # not shown trivial
-    trusted = DehnSolver(P, certificate="my hypothesis")
-    assert trusted.complete is True and trusted.certificate == "my hypothesis"
+    assumed = DehnSolver(P, hypothesis="my hypothesis")
+    assert assumed.complete is None and assumed.certificate is None
+    assert assumed.hypothesis == "my hypothesis"
     assert SOLVERS["surface2"].canonical is False and SOLVERS["surface2"].method == "dehn"
+
+
+def test_a_callers_certificate_never_makes_dehn_complete():
+    """Issue 13.7a: DehnSolver(Z2, certificate=...) was complete for Z^2 (not hyperbolic)."""
+    Z2 = fg.examples.get("Z2").presentation
+    with pytest.raises(fg.NotProvenError, match="'hyperbolic, trust me'"):
+        DehnSolver(Z2, certificate="hyperbolic, trust me")
+    assumed = DehnSolver(Z2, hypothesis="hyperbolic, trust me")
+    assert assumed.complete is None and assumed.certificate is None
+    assert assumed.is_identity("a b") is None            # never False without a proof
+    assert assumed.is_identity("a b a^-1 b^-1") is True   # a reduction to 1 is a proof
+    # a certificate the solver verifies itself (C'(1/6)) is accepted, and stored as its own
+    S2 = fg.examples.get("surface2").presentation
+    s = DehnSolver(S2, certificate="C'(1/6)")
+    assert s.complete is True and "Greendlinger" in s.certificate
+    with pytest.raises(fg.SolverError):
+        DehnSolver(S2, hypothesis="")
 
 
 def test_dehn_method_registry_hook():
@@ -236,3 +254,43 @@ def test_reduction_record_is_immutable():
     with pytest.raises(AttributeError):
         r.output = Word()
     assert r.replacements[0].position == 0 and r.output == Word([2])
+
+
+# -- long relators: the hash matcher (issue 13.9) ------------------------------------------
+_LETTERS = st.sampled_from([1, -1, 2, -2, 3, -3])
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.lists(_LETTERS, min_size=1, max_size=9), min_size=1, max_size=3),
+       st.lists(_LETTERS, max_size=30))
+def test_hash_matcher_replaces_exactly_as_the_automaton(relators, letters):
+    rels = [fg.Word(r) for r in relators]
+    if not any(r.cyclically_reduce() for r in rels):
+        return
+    P = fg.Presentation(["a", "b", "c"], rels)
+    auto, hashed = _Automaton(P), _HashMatcher(P)
+    w = fg.Word(letters)
+    assert hashed.run(w.letters, None) == auto.run(w.letters, None)
+    assert hashed.find(w.letters) == auto.find(w.letters)
+    core = fg.Word(auto.run(w.letters, None)).cyclically_reduce().letters
+    if auto.run(core, None) == list(core):
+        assert (hashed.seam_match(core) >= 0) == (auto.seam_match(core) >= 0)
+
+
+def test_long_relators_build_in_linear_memory():
+    """Issue 13.9: the automaton stored every more-than-half prefix of every rotation."""
+    import tracemalloc
+    rng = random.Random(3)
+    r = fg.Word([rng.choice([1, 2, -1, -2]) for _ in range(20_000)])
+    P = fg.Presentation(["a", "b"], [r])
+    tracemalloc.start()
+    s = DehnSolver(P)
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    assert peak < 60_000_000              # the automaton: about 8 * 10^8 states
+    assert s.complete is None             # C'(1/6) not checked at this size: nothing claimed
+    assert s.is_identity(r.conjugate(P.word("a b"))) is True
+    half = r[:10_001]
+    assert s.reduce(half) == r[10_001:].inverse()
+    trace = s.reduce(r * P.word("a"), trace=True)
+    trace.check()

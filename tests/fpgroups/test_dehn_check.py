@@ -118,11 +118,22 @@ def test_robots_counterexample_is_a_commutator_of_commuting_elements():
 def test_hypothesis_certificate_and_its_refutation():
     P = fg.examples.get("ZxZ2").presentation
     r = check_dehn(P, max_candidates=300, hypothesis="my theorem")
-    assert r.complete is True and r.certificate == "my theorem" and "not proven" in r.reason
+    assert r.complete is None and r.certificate is None and "not proven" in r.reason
+    assert r.hypothesis == "my theorem" and r.to_dict()["hypothesis"] == "my theorem"
     trefoil = fg.Presentation.parse(TREFOIL_DEHN)   # prime alternating, but not hyperbolic
     r = check_dehn(trefoil, hypothesis="Weinbaum: prime alternating diagram")
     assert r.complete is False and "refutes" in r.reason and r.cyclic
     r.proof.check(trefoil, r.counterexample)
+
+
+def test_a_callers_hypothesis_never_reports_complete():
+    """Issue 13.7a: check_dehn(BS(2,3), hypothesis="hyperbolic") returned complete=True."""
+    bs23 = fg.Presentation.parse("<a, b | b a^2 b^-1 a^-3>")     # Baumslag-Solitar, not hyperbolic
+    r = check_dehn(bs23, hypothesis="hyperbolic", max_seconds=1.0, max_candidates=2000)
+    assert r.complete is not True and r.certificate is None
+    assert r.hypothesis == "hyperbolic"
+    if r.complete is None:
+        assert "assumed" in r.reason and "not proven" in r.reason
 
 
 def test_time_budget_is_respected():

@@ -236,7 +236,10 @@ def test_cached_hypothesis_solver_does_not_answer_calls_without_the_hypothesis(m
     P = fg.Presentation.parse("<a, b | a^2 b^2 a^-1 b a b^-3>")   # not C'(1/6)
     s = fg.word_problem(P, budget=0.1, dehn_hypothesis="a claim nobody proved")
     assert s.method == "dehn"
-    assert s.complete is True and "a claim nobody proved" in s.certificate
+    # issue 13.7a: the caller's hypothesis is recorded, never reported as completeness
+    assert s.complete is None and s.certificate is None
+    assert "a claim nobody proved" in s.hypothesis
+    assert s.is_identity("a") is None
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         plain = fg.word_problem(P, budget=0.1)
