@@ -11,8 +11,12 @@ Robertson): repeat
 3. *eliminate*: among the generators occurring exactly once in some relator, eliminate
    the one whose substitution grows the total relator length least;
 
-until nothing changes. Every step is a move of :mod:`fpgroups.tietze` carrying explicit
-proofs, so the returned isomorphism verifies by free reduction alone.
+until nothing changes (or ``max_seconds`` runs out: every intermediate presentation is a
+valid result, so the run stops where it is). Every step is a move of :mod:`fpgroups.tietze`
+carrying explicit proofs, so the returned isomorphism verifies by free reduction alone. The
+result is never longer than the input: when eliminations made it longer (total relator
+length, then number of generators), the shortest presentation met on the way is returned.
+Memory stays linear in the input (rotations are read by index, never materialized).
 
 Examples
 --------
@@ -32,7 +36,9 @@ program", in *Computational Group Theory* (1984), 69-73; GAP's ``tietze.gi``.
 
 from __future__ import annotations
 
-from ..errors import TietzeError
+import time
+
+from ..errors import InvalidArgumentError, TietzeError
 from ..homomorphism import Isomorphism
 from ..presentation import Presentation
 from ..proofs import Consequence, Factor
@@ -42,8 +48,8 @@ from .moves import eliminate_generator, relabel, remove_relator, replace_relator
 __all__ = ["simplify", "clean", "shorten"]
 
 
-def simplify(P: Presentation, *, eliminate: bool = True, max_rounds: int = 10_000
-             ) -> tuple[Presentation, Isomorphism]:
+def simplify(P: Presentation, *, eliminate: bool = True, max_rounds: int = 10_000,
+             max_seconds: float | None = None) -> tuple[Presentation, Isomorphism]:
     """Simplify a presentation by Tietze moves.
 
     Parameters
@@ -54,6 +60,10 @@ def simplify(P: Presentation, *, eliminate: bool = True, max_rounds: int = 10_00
     max_rounds : int
         A bound on the number of moves (each move shortens or removes something, so the
         procedure terminates anyway; the bound only guards against surprises).
+    max_seconds : float, optional
+        Wall-clock budget (checked inside the searches for a move, so the call ends within
+        about 1.1 times it plus 0.2 s); when it runs out, the best presentation reached so
+        far is returned with its isomorphism. None (default): no time bound.
 
     Returns
     -------
@@ -72,20 +82,49 @@ def simplify(P: Presentation, *, eliminate: bool = True, max_rounds: int = 10_00
         raise TietzeError(f"simplify needs an fpgroups.Presentation, got {type(P).__name__}")
     if isinstance(max_rounds, bool) or not isinstance(max_rounds, int) or max_rounds < 0:
         raise TietzeError(f"max_rounds must be a non-negative integer, got {max_rounds!r}")
+    deadline = _deadline(max_seconds)
     Q, iso = relabel(P)  # identity move: the chain always has a start
+    best = (_size(Q), Q, iso)
     for _ in range(max_rounds):
-        Q, iso = clean(Q, iso)
-        Q, iso, shortened = shorten(Q, iso)
-        if shortened:
-            continue
-        if not eliminate:
+        if _late(deadline):
             break
-        move = _best_elimination(Q)
+        Q, iso = clean(Q, iso)
+        best = min(best, (_size(Q), Q, iso), key=lambda b: b[0])
+        Q, iso, shortened = shorten(Q, iso, deadline=deadline)
+        if shortened:
+            best = min(best, (_size(Q), Q, iso), key=lambda b: b[0])
+            continue
+        if not eliminate or _late(deadline):
+            break
+        move = _best_elimination(Q, deadline)
         if move is None:
             break
         Q, step = eliminate_generator(Q, *move)
         iso = iso.then(step)
+    if _size(Q) > best[0]:      # eliminations made it longer: the shortest one met
+        Q, iso = best[1], best[2]
     return _prefer_positive(Q, iso)
+
+
+def _size(Q: Presentation) -> tuple[int, int]:
+    """Return what "shorter" means: (total relator length, number of generators)."""
+    return (Q.total_length(), Q.n_generators)
+
+
+def _deadline(max_seconds: float | None) -> float | None:
+    """Return the ``perf_counter`` value at which a run of ``max_seconds`` ends (None: never)."""
+    if max_seconds is None:
+        return None
+    if (isinstance(max_seconds, bool) or not isinstance(max_seconds, (int, float))
+            or not max_seconds >= 0):
+        raise InvalidArgumentError(f"max_seconds must be a non-negative number or None, got "
+                                   f"{max_seconds!r}")
+    return time.perf_counter() + max_seconds
+
+
+def _late(deadline: float | None) -> bool:
+    """Return True when ``deadline`` has passed."""
+    return deadline is not None and time.perf_counter() >= deadline
 
 
 def _prefer_positive(Q: Presentation, iso: Isomorphism) -> tuple[Presentation, Isomorphism]:
@@ -117,9 +156,14 @@ def clean(Q: Presentation, iso: Isomorphism) -> tuple[Presentation, Isomorphism]
     return Q, iso
 
 
-def shorten(Q: Presentation, iso: Isomorphism) -> tuple[Presentation, Isomorphism, bool]:
-    """Apply the best length-reducing substitution, if any (relators cyclically reduced)."""
-    found = _best_substitution(Q.relators)
+def shorten(Q: Presentation, iso: Isomorphism, *, deadline: float | None = None
+            ) -> tuple[Presentation, Isomorphism, bool]:
+    """Apply the best length-reducing substitution, if any (relators cyclically reduced).
+
+    ``deadline`` (a ``time.perf_counter()`` value) stops the search early; the best
+    substitution found by then is applied.
+    """
+    found = _best_substitution(Q.relators, deadline)
     if found is None:
         return Q, iso, False
     i, j, p, e, q, L = found
@@ -137,19 +181,19 @@ def shorten(Q: Presentation, iso: Isomorphism) -> tuple[Presentation, Isomorphis
     return Q, iso.then(step), True
 
 
-def _best_substitution(rels: tuple[Word, ...]):
+def _best_substitution(rels: tuple[Word, ...], deadline: float | None = None):
     """(i, j, p, e, q, L): the substitution shortening relator i most, or None.
 
     Relator i read cyclically from position p agrees for L letters with the rotation
-    by q of relator j to the power e, and 2L > len(relator j).
+    by q of relator j to the power e, and 2L > len(relator j). Rotations are read by
+    index (memory linear in the relators); ``deadline`` ends the search early.
     """
     rotations: dict[int, list[tuple[int, int, int, tuple]]] = {}
     for j, rj in enumerate(rels):
         m = len(rj)
         for e, D in ((1, rj.letters), (-1, rj.inverse().letters)):
             for q in range(m):
-                R = D[q:] + D[:q]
-                rotations.setdefault(R[0], []).append((j, e, q, R))
+                rotations.setdefault(D[q], []).append((j, e, q, D))
     best, best_gain = None, 0
     for i, ri in enumerate(rels):
         t = ri.letters
@@ -157,29 +201,39 @@ def _best_substitution(rels: tuple[Word, ...]):
         if n == 0:
             continue
         for p in range(n):
-            for j, e, q, R in rotations.get(t[p], ()):
+            if _late(deadline):
+                return best
+            for j, e, q, D in rotations.get(t[p], ()):
                 if j == i:
                     continue
-                m = len(R)
+                m = len(D)
+                if 2 * min(m, n) <= m:
+                    continue
                 L = 1
                 limit = min(m, n)
-                while L < limit and t[(p + L) % n] == R[L]:
+                while L < limit and t[(p + L) % n] == D[(q + L) % m]:
                     L += 1
                 if 2 * L <= m:
                     continue
                 Rt = Word._from_reduced(t[p:] + t[:p])
-                new = Word._from_reduced(R).inverse() * Rt
+                R = Word._from_reduced(D[q:] + D[:q])
+                new = R.inverse() * Rt
                 gain = n - len(new.cyclically_reduce())
                 if gain > best_gain:
                     best, best_gain = (i, j, p, e, q, L), gain
     return best
 
 
-def _best_elimination(Q: Presentation):
-    """Return the (generator, relator) whose elimination grows the total length least, or None."""
+def _best_elimination(Q: Presentation, deadline: float | None = None):
+    """Return the (generator, relator) whose elimination grows the total length least, or None.
+
+    ``deadline`` ends the search early (with the best move found so far, or None).
+    """
     best, best_key = None, None
     rels = Q.relators
     for k, r in enumerate(rels):
+        if _late(deadline):
+            return best
         counts: dict[int, int] = {}
         for x in r:
             counts[abs(x)] = counts.get(abs(x), 0) + 1
@@ -200,8 +254,14 @@ def _best_elimination(Q: Presentation):
 
 
 def _substitute(w: Word, g: int, value: Word) -> Word:
-    out = Word()
-    inv = value.inverse()
+    """Return ``w`` with ``g`` replaced by ``value`` (linear time: one free reduction)."""
+    out: list[int] = []
+    ins, inv = value.letters, value.inverse().letters
     for x in w:
-        out = out * (value if x == g else inv if x == -g else Word._from_reduced((x,)))
-    return out
+        if x == g:
+            out.extend(ins)
+        elif x == -g:
+            out.extend(inv)
+        else:
+            out.append(x)
+    return Word(out)

@@ -3,6 +3,9 @@ explicit proofs, act as the identity on words both ways, and keep the invariants
 
 from __future__ import annotations
 
+import random
+import time
+
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -170,3 +173,41 @@ def test_simplify_command(capsys):
     assert "simplified  <a, c, d |" in out and "eliminate b = a c a^-1" in out
     assert main(["simplify", "--json", "<a, b | a b^-1>"]) == 0
     assert '"simplified": "<b>"' in capsys.readouterr().out
+
+
+# -- budgets and lengths (issue 13.10) -------------------------------------------------------
+def _random_presentation(n_generators, n_relators, seed, longest=10):
+    rng = random.Random(seed)
+    letters = [s * i for i in range(1, n_generators + 1) for s in (1, -1)]
+    rels = [fg.Word([rng.choice(letters) for _ in range(rng.randint(3, longest))])
+            for _ in range(n_relators)]
+    return fg.Presentation([f"x{i}" for i in range(n_generators)], rels)
+
+
+def test_simplify_never_returns_a_longer_presentation():
+    """Issue 13.10: random 16 x 32 came back several times longer than the input."""
+    P = _random_presentation(16, 32, seed=0)
+    Q, iso = fg.simplify(P)
+    assert (Q.total_length(), Q.n_generators) <= (P.total_length(), P.n_generators)
+    assert iso.verify().proven
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.integers(1, 5), st.integers(1, 6), st.integers(0, 10**6))
+def test_simplify_is_never_longer_law(n_generators, n_relators, seed):
+    P = _random_presentation(n_generators, n_relators, seed, longest=7)
+    Q, iso = fg.simplify(P)
+    assert (Q.total_length(), Q.n_generators) <= (P.total_length(), P.n_generators)
+    assert iso.verify().proven
+
+
+def test_simplify_keeps_its_time_budget():
+    """Issue 13.10: 30 generators x 60 relators did not finish in 110 s."""
+    P = _random_presentation(30, 60, seed=1)
+    start = time.perf_counter()
+    Q, iso = fg.simplify(P, max_seconds=0.5)
+    assert time.perf_counter() - start <= 1.1 * 0.5 + 0.2
+    assert Q.total_length() <= P.total_length()
+    assert iso.verify().proven
+    with pytest.raises(fg.InvalidArgumentError, match="max_seconds"):
+        fg.simplify(P, max_seconds=-1)
