@@ -40,6 +40,7 @@ Bhattacharya & Ghrist, *Path Homotopy Invariants*, sections 3.2-3.3.
 from __future__ import annotations
 
 from collections import deque
+from fractions import Fraction
 from dataclasses import dataclass
 
 from ..errors import NotProvenError, SolverError
@@ -47,7 +48,7 @@ from ..presentation import Presentation, WordInput
 from ..proofs import Consequence, Factor
 from ..solvers.base import Solver
 from ..words import Word
-from .cancellation import small_cancellation
+from .cancellation import _max_pieces
 
 __all__ = ["DehnSolver", "DehnReduction", "Replacement", "dehn_method", "TREFOIL_DEHN",
            "symmetrized_with_provenance"]
@@ -453,12 +454,12 @@ def symmetrized_with_provenance(P: Presentation) -> list[tuple[Word, int, int, W
 
 #: Largest Aho-Corasick automaton built (estimated states: ``2 n^2`` per relator of length
 #: ``n``); bigger presentations are matched by :class:`_HashMatcher` (linear memory).
-AUTOMATON_MAX_STATES = 200_000
+AUTOMATON_MAX_STATES = 20_000
 
 #: Largest symmetrized relator set (in letters, ``2 n^2`` per relator of length ``n``) whose
 #: small cancellation conditions the solver computes; beyond it C'(1/6) is not checked and
 #: the solver is not complete (nothing proven, memory kept linear in the input).
-SMALL_CANCELLATION_MAX_LETTERS = 2_000_000
+SMALL_CANCELLATION_MAX_LETTERS = 200_000
 
 
 def _symmetrized_size(P: Presentation) -> int:
@@ -467,11 +468,21 @@ def _symmetrized_size(P: Presentation) -> int:
 
 
 def _proven_certificate(P: Presentation) -> str | None:
-    """Return the C'(1/6) certificate when small cancellation proves it here, else None."""
+    """Return the C'(1/6) certificate when small cancellation proves it here, else None.
+
+    Only the piece ratio is computed (what C'(1/6) needs), as
+    :attr:`~fpgroups.dehn.cancellation.SmallCancellation.dehn_certificate` words it.
+    """
     if _symmetrized_size(P) > SMALL_CANCELLATION_MAX_LETTERS:
         return None
-    report = small_cancellation(P)
-    return report.dehn_certificate if report.dehn_complete else None
+    sym = P.symmetrized_relators()
+    if not sym:
+        return "no relators: Dehn's algorithm is free reduction in a free group"
+    ratio = max(Fraction(k, len(z)) for z, k in _max_pieces(sym).items())
+    if ratio >= Fraction(1, 6):
+        return None
+    return (f"C'(1/6) small cancellation (largest piece ratio {ratio}): "
+            "Greendlinger's lemma, Lyndon-Schupp V.4.4")
 
 
 def _matcher(P: Presentation, force_hash: bool = False) -> _Automaton | _HashMatcher:
