@@ -68,7 +68,8 @@ from .errors import BudgetExceededError, InvalidArgumentError
 # the runner itself, so run_until's callbacks see its own type (a KnuthBendix, ...)
 _R = TypeVar("_R", bound="Runner")
 
-__all__ = ["Runner", "OutOfBudget", "check_on_budget", "budget_exceeded"]
+__all__ = ["Runner", "OutOfBudget", "check_on_budget", "budget_exceeded", "deadline_after",
+           "seconds_left", "past"]
 
 #: The reasons every runner may give in ``stopped_by`` (runners add their own bounds).
 STOP_REASONS = ("finished", "time", "steps", "predicate")
@@ -255,3 +256,38 @@ def budget_exceeded(message: str, partial: object, budget: str) -> BudgetExceede
     """
     err = BudgetExceededError(message, partial, budget)
     return err
+
+
+# -- deadlines: one wall-clock bound passed down through calls that are not runners ---------
+def deadline_after(max_seconds: float | None, name: str = "max_seconds") -> float | None:
+    """Return the ``time.perf_counter()`` value at which ``max_seconds`` from now ends.
+
+    None means no bound. A value that is not a non-negative number raises
+    :class:`~fpgroups.errors.InvalidArgumentError` naming ``name``.
+
+    Examples
+    --------
+    >>> deadline_after(None) is None
+    True
+    >>> deadline_after(-1)
+    Traceback (most recent call last):
+    ...
+    fpgroups.errors.InvalidArgumentError: max_seconds must be a non-negative number or None, got -1
+    """
+    if max_seconds is None:
+        return None
+    if (isinstance(max_seconds, bool) or not isinstance(max_seconds, (int, float))
+            or not max_seconds >= 0 or max_seconds == float("inf")):
+        raise InvalidArgumentError(f"{name} must be a non-negative number or None, got "
+                                   f"{max_seconds!r}")
+    return time.perf_counter() + max_seconds
+
+
+def seconds_left(deadline: float | None) -> float | None:
+    """Return the seconds until ``deadline`` (never negative; None: no deadline)."""
+    return None if deadline is None else max(0.0, deadline - time.perf_counter())
+
+
+def past(deadline: float | None) -> bool:
+    """Return True when ``deadline`` (a ``perf_counter`` value or None) has passed."""
+    return deadline is not None and time.perf_counter() >= deadline

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+from .._runner import OutOfBudget, budget_exceeded, deadline_after, past
 from ..errors import InvalidPresentationError
 from ..presentation import Presentation
 
@@ -34,17 +35,39 @@ def relation_matrix(P: Presentation) -> list[list[int]]:
     return [list(r.exponent_sums(P.n_generators)) for r in P.relators]
 
 
-def smith_normal_form(M: Sequence[Sequence[int]], n_columns: int | None = None) -> list[int]:
+def smith_normal_form(M: Sequence[Sequence[int]], n_columns: int | None = None, *,
+                      max_seconds: float | None = None) -> list[int]:
     """Return the nonzero diagonal entries ``d1 | d2 | ...`` of the Smith normal form of ``M``.
+
+    Parameters
+    ----------
+    M : sequence of sequences of int
+    n_columns : int, optional
+        Unused (the width is the rows'); kept for callers that pass it.
+    max_seconds : float, optional
+        Wall-clock budget, checked at every row operation; when it runs out a
+        :class:`~fpgroups.errors.BudgetExceededError` is raised (``partial`` None).
 
     Examples
     --------
     >>> smith_normal_form([[2, 4], [6, 8]])
     [2, 4]
     """
+    deadline = deadline_after(max_seconds)
+    try:
+        return _smith(M, deadline)
+    except OutOfBudget:
+        raise budget_exceeded(f"smith_normal_form did not finish within max_seconds="
+                              f"{max_seconds}", None, f"max_seconds={max_seconds}") from None
+
+
+def _smith(M: Sequence[Sequence[int]], deadline: float | None) -> list[int]:
+    """Return the Smith diagonal; raise :class:`OutOfBudget` when ``deadline`` passes."""
     A = [list(row) for row in M if any(row)]
     diag: list[int] = []
     while A:
+        if past(deadline):
+            raise OutOfBudget("time")
         # pivot: an entry of least absolute value
         _, i, j = min((abs(x), i, j) for i, row in enumerate(A) for j, x in enumerate(row) if x)
         A[0], A[i] = A[i], A[0]
@@ -53,6 +76,8 @@ def smith_normal_form(M: Sequence[Sequence[int]], n_columns: int | None = None) 
         p = A[0][0]
         done = True
         for i in range(1, len(A)):  # clear the column
+            if i & 15 == 0 and past(deadline):
+                raise OutOfBudget("time")
             q = A[i][0] // p
             if q:
                 A[i] = [a - q * b for a, b in zip(A[i], A[0], strict=True)]
@@ -76,7 +101,8 @@ def smith_normal_form(M: Sequence[Sequence[int]], n_columns: int | None = None) 
     return diag
 
 
-def abelian_invariants(P: Presentation, primary: bool = True) -> tuple[int, ...]:
+def abelian_invariants(P: Presentation, primary: bool = True, *,
+                       max_seconds: float | None = None) -> tuple[int, ...]:
     """Return the abelianization of ``P``: torsion (prime powers, GAP's convention), then 0 per Z.
 
     Parameters
@@ -84,6 +110,15 @@ def abelian_invariants(P: Presentation, primary: bool = True) -> tuple[int, ...]
     primary : bool
         True: torsion as prime powers (``(2, 3)`` for Z/6). False: invariant factors
         (``(6,)``).
+    max_seconds : float, optional
+        Wall-clock budget of the Smith normal form and of the prime factorization (kept
+        within about 1.1 times it plus 0.2 s); when it runs out a
+        :class:`~fpgroups.errors.BudgetExceededError` is raised. None (default): no bound.
+
+    Raises
+    ------
+    BudgetExceededError
+        When ``max_seconds`` runs out.
 
     Examples
     --------
@@ -96,17 +131,26 @@ def abelian_invariants(P: Presentation, primary: bool = True) -> tuple[int, ...]
     (0, 0, 0)
     """
     _require_presentation(P, "abelian_invariants")
-    diag = smith_normal_form(relation_matrix(P))
-    rank = P.n_generators - len(diag)
-    torsion = [d for d in diag if d > 1]
-    if primary:
-        torsion = sorted(q for d in torsion for q in _prime_powers(d))
+    deadline = deadline_after(max_seconds)
+    try:
+        diag = _smith(relation_matrix(P), deadline)
+        rank = P.n_generators - len(diag)
+        torsion = [d for d in diag if d > 1]
+        if primary:
+            torsion = sorted(q for d in torsion for q in _prime_powers(d, deadline))
+    except OutOfBudget:
+        raise budget_exceeded(f"abelian_invariants ({P.n_generators} generators, "
+                              f"{len(P.relators)} relators) did not finish within "
+                              f"max_seconds={max_seconds}", None,
+                              f"max_seconds={max_seconds}") from None
     return tuple(torsion) + (0,) * rank
 
 
-def _prime_powers(n: int) -> list[int]:
+def _prime_powers(n: int, deadline: float | None = None) -> list[int]:
     out, p = [], 2
     while p * p <= n:
+        if p & 0xFFFF == 0 and past(deadline):
+            raise OutOfBudget("time")
         if n % p == 0:
             q = 1
             while n % p == 0:

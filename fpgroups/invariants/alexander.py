@@ -16,10 +16,11 @@ from __future__ import annotations
 from collections.abc import Sequence
 from itertools import combinations
 
+from .._runner import budget_exceeded, deadline_after, past, seconds_left
 from ..errors import InvalidArgumentError, InvalidPresentationError
 from ..presentation import Presentation
 from ..tietze.simplification import simplify as _simplify
-from .abelian import _require_presentation, relation_matrix
+from .abelian import _require_presentation, abelian_invariants, relation_matrix
 
 __all__ = ['alexander_polynomial']
 
@@ -54,7 +55,8 @@ def _integer_kernel(M: list[list[int]], n: int) -> list[list[int]]:
 
 # -- Alexander polynomial ------------------------------------------------------------------
 def alexander_polynomial(P: Presentation, meridians: Sequence[int] | None = None,
-                         multivariable: bool = False, simplify: bool = True):
+                         multivariable: bool = False, simplify: bool = True, *,
+                         max_seconds: float | None = None):
     """Return the Alexander polynomial by Fox calculus, normalized.
 
     The Alexander matrix (Fox derivatives of the relators, pushed to the free
@@ -75,7 +77,12 @@ def alexander_polynomial(P: Presentation, meridians: Sequence[int] | None = None
         ``meridians`` the variables are a basis of the free abelianization chosen by the
         Smith normal form (so defined up to a change of basis).
     simplify : bool
-        Simplify ``P`` first (the polynomial is an invariant; fewer minors).
+        Simplify ``P`` first (the polynomial is an invariant; fewer minors), after the
+        abelianization is checked (a wrong rank is refused before any work).
+    max_seconds : float, optional
+        Wall-clock budget (the abelianization, the simplification, and the minors, checked
+        between minors); when it runs out a :class:`~fpgroups.errors.BudgetExceededError`
+        is raised. None (default): no bound.
 
     Without ``meridians``, the generator t of the abelianization Z is chosen only up
     to sign, so of the normalized ``Delta(t)`` and ``Delta(1/t)`` the one with the
@@ -91,6 +98,8 @@ def alexander_polynomial(P: Presentation, meridians: Sequence[int] | None = None
     FPGroupsError
         One-variable polynomial asked for a group whose abelianization is not Z without
         ``meridians``.
+    BudgetExceededError
+        When ``max_seconds`` runs out.
 
     Examples
     --------
@@ -107,8 +116,16 @@ def alexander_polynomial(P: Presentation, meridians: Sequence[int] | None = None
     if meridians is not None and len(meridians) != P.n_generators:
         raise InvalidPresentationError(
             f"{len(meridians)} meridian labels given for {P.n_generators} generators")
+    deadline = deadline_after(max_seconds)
+    if meridians is None and not multivariable:
+        # the free rank of H1 first: a group that is not a knot group is refused at once
+        free_rank = abelian_invariants(P, max_seconds=seconds_left(deadline)).count(0)
+        if free_rank != 1:
+            raise InvalidArgumentError(
+                f"the abelianization has free rank {free_rank}, not 1: pass meridians=[...] "
+                "(component of each generator) or multivariable=True")
     if simplify and meridians is None:
-        P = _simplify(P)[0]
+        P = _simplify(P, max_seconds=seconds_left(deadline))[0]
     n = P.n_generators
     if meridians is not None:
         mu = max(meridians) + 1 if meridians else 0
@@ -142,6 +159,10 @@ def alexander_polynomial(P: Presentation, meridians: Sequence[int] | None = None
     g = sympy.Integer(0)
     for rs in combinations(range(len(matrix)), size):
         for cs in combinations(range(n), size):
+            if past(deadline):
+                raise budget_exceeded(f"alexander_polynomial did not finish within "
+                                      f"max_seconds={max_seconds}", None,
+                                      f"max_seconds={max_seconds}")
             minor = sympy.Matrix([[matrix[i][j] for j in cs] for i in rs]).det(method="berkowitz")
             g = sympy.gcd(g, sympy.expand(minor))
             if g == 1:

@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from itertools import permutations
 
+from .._runner import budget_exceeded, deadline_after, past
 from ..errors import UnknownGroupError
 from ..presentation import Presentation
 from ..tietze.simplification import simplify as _simplify
@@ -63,12 +64,17 @@ def permutation_group(G) -> list[tuple[int, ...]]:
     return sorted(_closure(gens, degree))
 
 
-def count_homomorphisms(P: Presentation, G, simplify: bool = True) -> HomomorphismCount:
+def count_homomorphisms(P: Presentation, G, simplify: bool = True, *,
+                        max_seconds: float | None = None) -> HomomorphismCount:
     """Count homomorphisms from the group of ``P`` to a finite permutation group ``G``.
 
     Backtracking over images of the generators, checking each relator as soon as its
-    generators have images. Surjectivity is decided by generating the image subgroup;
-    classes up to conjugacy are orbits under conjugation by ``G``.
+    generators have images; nothing is stored per homomorphism (memory stays bounded by
+    ``G`` and ``P``). Conjugation by ``G`` permutes the homomorphisms, so only those whose
+    first image is the least element of its conjugacy class are enumerated, each standing
+    for the class's size of them; classes up to conjugacy are counted by keeping the
+    homomorphisms that are least among their conjugates by the centralizer of the first
+    image. Surjectivity is decided by generating the image subgroup.
 
     Parameters
     ----------
@@ -76,6 +82,15 @@ def count_homomorphisms(P: Presentation, G, simplify: bool = True) -> Homomorphi
         'S3', 'S4', 'A5', ... or generating permutations (tuples of images of 0..d-1).
     simplify : bool
         Simplify ``P`` first (fewer generators, the same count).
+    max_seconds : float, optional
+        Wall-clock budget (the simplification gets a fifth of it; the search is checked
+        every few hundred nodes); when it runs out a
+        :class:`~fpgroups.errors.BudgetExceededError` is raised. None (default): no bound.
+
+    Raises
+    ------
+    BudgetExceededError
+        When ``max_seconds`` runs out.
 
     Examples
     --------
@@ -84,8 +99,10 @@ def count_homomorphisms(P: Presentation, G, simplify: bool = True) -> Homomorphi
     HomomorphismCount(homs=300, epis=0, homs_up_to_conjugacy=9, epis_up_to_conjugacy=0)
     """
     _require_presentation(P, "count_homomorphisms")
+    deadline = deadline_after(max_seconds)
     if simplify:
-        P = _simplify(P)[0]
+        share = None if max_seconds is None else max_seconds / 5
+        P = _simplify(P, max_seconds=share)[0]
     elems = permutation_group(G)
     order = len(elems)
     n = P.n_generators
@@ -93,7 +110,6 @@ def count_homomorphisms(P: Presentation, G, simplify: bool = True) -> Homomorphi
     due: list[list] = [[] for _ in range(n + 1)]
     for r in P.relators:
         due[r.max_generator()].append(r.letters)
-    homs: list[tuple] = []
     assign: list = [None] * n
 
     def value(word):
@@ -106,40 +122,89 @@ def count_homomorphisms(P: Presentation, G, simplify: bool = True) -> Homomorphi
     identity = tuple(range(len(elems[0])))
     if any(value(w) not in (None, identity) for w in due[0]):
         return HomomorphismCount(0, 0, 0, 0)
+    if n == 0:
+        return HomomorphismCount(1, int(order == 1), 1, int(order == 1))
+    totals = [0, 0, 0, 0]          # homs, epis, homs up to conjugacy, epis up to conjugacy
+    gen_cache: dict = {}
+    nodes = [0]
 
-    def extend(k):
+    def conj(g, gi, p):
+        return tuple(g[p[gi[i]]] for i in range(len(g)))
+
+    def least_among_conjugates(centralizer) -> bool:
+        tail = assign[1:]
+        for g in centralizer:
+            gi = inverse[g]
+            for p in tail:
+                q = conj(g, gi, p)
+                if q != p:
+                    if q < p:
+                        return False
+                    break
+        return True
+
+    def found(size, centralizer):
+        epi = _generated_order(assign, gen_cache) == order
+        totals[0] += size
+        totals[1] += size if epi else 0
+        if least_among_conjugates(centralizer):
+            totals[2] += 1
+            totals[3] += 1 if epi else 0
+
+    def extend(k, size, centralizer):
         if k == n:
-            homs.append(tuple(assign))
+            found(size, centralizer)
             return
         for p in elems:
+            nodes[0] += 1
+            if nodes[0] & 31 == 0 and past(deadline):
+                raise budget_exceeded(f"count_homomorphisms did not finish within "
+                                      f"max_seconds={max_seconds} (partial counts: "
+                                      f"{totals[0]} homomorphisms so far)", None,
+                                      f"max_seconds={max_seconds}")
             assign[k] = p
             if all(value(w) == identity for w in due[k + 1]):
-                extend(k + 1)
+                extend(k + 1, size, centralizer)
         assign[k] = None
 
-    extend(0)
-    gen_cache: dict = {}
-    epis = [h for h in homs if _generated_order(h, gen_cache) == order]
-    return HomomorphismCount(len(homs), len(epis), _orbits(homs, elems, inverse),
-                             _orbits(epis, elems, inverse))
+    for rep, size, centralizer in _conjugacy_classes(elems, inverse, deadline, max_seconds):
+        assign[0] = rep
+        if all(value(w) == identity for w in due[1]):
+            extend(1, size, centralizer)
+        assign[0] = None
+    return HomomorphismCount(*totals)
 
 
-def _orbits(homs, elems, inverse) -> int:
-    seen = set()
-    count = 0
-    for h in homs:
-        if h in seen:
+def _conjugacy_classes(elems, inverse, deadline, max_seconds):
+    """Yield ``(least element, size, centralizer)`` per conjugacy class of the sorted ``elems``."""
+    seen: set = set()
+    for e in elems:
+        if e in seen:
             continue
-        count += 1
+        if past(deadline):
+            raise budget_exceeded(f"count_homomorphisms did not finish within max_seconds="
+                                  f"{max_seconds}", None, f"max_seconds={max_seconds}")
+        cls = set()
+        centralizer = []
         for g in elems:
             gi = inverse[g]
-            seen.add(tuple(tuple(g[p[gi[i]]] for i in range(len(g))) for p in h))
-    return count
+            q = tuple(g[e[gi[i]]] for i in range(len(g)))
+            cls.add(q)
+            if q == e:
+                centralizer.append(g)
+        seen |= cls
+        yield e, len(cls), centralizer
+
+
+#: Largest number of image sets whose generated order is remembered (memory stays bounded).
+_GENERATED_CACHE = 100_000
 
 
 def _generated_order(images, cache) -> int:
     key = frozenset(images)
     if key not in cache:
+        if len(cache) >= _GENERATED_CACHE:
+            cache.clear()
         cache[key] = len(_closure(list(key), len(images[0]) if images else 0))
     return cache[key]
 

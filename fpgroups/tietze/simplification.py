@@ -36,9 +36,8 @@ program", in *Computational Group Theory* (1984), 69-73; GAP's ``tietze.gi``.
 
 from __future__ import annotations
 
-import time
-
-from ..errors import InvalidArgumentError, TietzeError
+from .._runner import deadline_after, past
+from ..errors import TietzeError
 from ..homomorphism import Isomorphism
 from ..presentation import Presentation
 from ..proofs import Consequence, Factor
@@ -82,11 +81,11 @@ def simplify(P: Presentation, *, eliminate: bool = True, max_rounds: int = 10_00
         raise TietzeError(f"simplify needs an fpgroups.Presentation, got {type(P).__name__}")
     if isinstance(max_rounds, bool) or not isinstance(max_rounds, int) or max_rounds < 0:
         raise TietzeError(f"max_rounds must be a non-negative integer, got {max_rounds!r}")
-    deadline = _deadline(max_seconds)
+    deadline = deadline_after(max_seconds)
     Q, iso = relabel(P)  # identity move: the chain always has a start
     best = (_size(Q), Q, iso)
     for _ in range(max_rounds):
-        if _late(deadline):
+        if past(deadline):
             break
         Q, iso = clean(Q, iso)
         best = min(best, (_size(Q), Q, iso), key=lambda b: b[0])
@@ -94,7 +93,7 @@ def simplify(P: Presentation, *, eliminate: bool = True, max_rounds: int = 10_00
         if shortened:
             best = min(best, (_size(Q), Q, iso), key=lambda b: b[0])
             continue
-        if not eliminate or _late(deadline):
+        if not eliminate or past(deadline):
             break
         move = _best_elimination(Q, deadline)
         if move is None:
@@ -109,22 +108,6 @@ def simplify(P: Presentation, *, eliminate: bool = True, max_rounds: int = 10_00
 def _size(Q: Presentation) -> tuple[int, int]:
     """Return what "shorter" means: (total relator length, number of generators)."""
     return (Q.total_length(), Q.n_generators)
-
-
-def _deadline(max_seconds: float | None) -> float | None:
-    """Return the ``perf_counter`` value at which a run of ``max_seconds`` ends (None: never)."""
-    if max_seconds is None:
-        return None
-    if (isinstance(max_seconds, bool) or not isinstance(max_seconds, (int, float))
-            or not max_seconds >= 0):
-        raise InvalidArgumentError(f"max_seconds must be a non-negative number or None, got "
-                                   f"{max_seconds!r}")
-    return time.perf_counter() + max_seconds
-
-
-def _late(deadline: float | None) -> bool:
-    """Return True when ``deadline`` has passed."""
-    return deadline is not None and time.perf_counter() >= deadline
 
 
 def _prefer_positive(Q: Presentation, iso: Isomorphism) -> tuple[Presentation, Isomorphism]:
@@ -201,7 +184,7 @@ def _best_substitution(rels: tuple[Word, ...], deadline: float | None = None):
         if n == 0:
             continue
         for p in range(n):
-            if _late(deadline):
+            if past(deadline):
                 return best
             for j, e, q, D in rotations.get(t[p], ()):
                 if j == i:
@@ -232,7 +215,7 @@ def _best_elimination(Q: Presentation, deadline: float | None = None):
     best, best_key = None, None
     rels = Q.relators
     for k, r in enumerate(rels):
-        if _late(deadline):
+        if past(deadline):
             return best
         counts: dict[int, int] = {}
         for x in r:

@@ -171,3 +171,70 @@ def test_alexander_polynomial_does_not_depend_on_the_orientation_of_t():
     Q, _ = tietze.relabel(P, [1, 2], [1, -1])
     assert fg.alexander_polynomial(P) == fg.alexander_polynomial(Q) == t - 2
     assert fg.alexander_polynomial(fg.examples.get("trefoil").presentation) == t**2 - t + 1
+
+
+# -- budgets (issue 13.10) -------------------------------------------------------------------
+def test_count_homomorphisms_keeps_its_budget_and_memory():
+    """F8 -> A5 kept every homomorphism in a list: 3 GB in 25 s."""
+    import time
+    import tracemalloc
+    F8 = fg.Presentation.free(8)
+    tracemalloc.start()
+    start = time.perf_counter()
+    with pytest.raises(fg.BudgetExceededError, match="max_seconds=1"):
+        fg.count_homomorphisms(F8, "A5", max_seconds=1.0)
+    elapsed = time.perf_counter() - start
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    assert elapsed <= 1.1 * 1.0 + 0.2
+    assert peak < 20_000_000
+
+
+def test_count_homomorphisms_by_classes_agrees_with_brute_force():
+    """Counting one homomorphism per conjugacy class of the first image changes nothing."""
+    import itertools
+
+    from fpgroups.invariants.quotients import permutation_group
+    for name, G in (("robots3", "S3"), ("trefoil", "S4"), ("klein_bottle", "A4")):
+        P = fg.examples.get(name).presentation
+        elems = permutation_group(G)
+        inverse = {p: tuple(sorted(range(len(p)), key=p.__getitem__)) for p in elems}
+
+        identity = tuple(range(len(elems[0])))
+
+        def image(w, assign, inverse=inverse, identity=identity):
+            acc = identity
+            for x in w:
+                p = assign[x - 1] if x > 0 else inverse[assign[-x - 1]]
+                acc = tuple(p[i] for i in acc)
+            return acc
+        homs = [h for h in itertools.product(elems, repeat=P.n_generators)
+                if all(image(r, h) == identity for r in P.relators)]
+        orbits = {min(tuple(tuple(g[p[inverse[g][i]]] for i in range(len(g))) for p in h)
+                      for g in elems) for h in homs}
+        count = fg.count_homomorphisms(P, G, simplify=False)
+        assert (count.homs, count.homs_up_to_conjugacy) == (len(homs), len(orbits))
+
+
+def test_abelian_invariants_and_alexander_keep_their_budgets():
+    """abelian_invariants on 200 generators took 64 s; alexander simplified before H1."""
+    import random
+    import time
+    rng = random.Random(0)
+    g = 200
+    letters = [s * i for i in range(1, g + 1) for s in (1, -1)]
+    rels = [fg.Word([rng.choice(letters) for _ in range(rng.randint(20, 40))]) for _ in range(g)]
+    P = fg.Presentation([f"x{i}" for i in range(g)], rels)
+    start = time.perf_counter()
+    with pytest.raises(fg.BudgetExceededError, match="200 generators"):
+        fg.abelian_invariants(P, max_seconds=0.5)
+    assert time.perf_counter() - start <= 1.1 * 0.5 + 0.2
+    Z2 = fg.examples.get("Z2").presentation
+    with pytest.raises(fg.InvalidArgumentError, match="free rank 2"):
+        fg.alexander_polynomial(Z2, max_seconds=0.5)
+    start = time.perf_counter()
+    with pytest.raises(fg.BudgetExceededError):
+        fg.alexander_polynomial(P, max_seconds=0.5)     # H1 itself is out of budget
+    assert time.perf_counter() - start <= 1.1 * 0.5 + 0.2
+    assert fg.abelian_invariants(fg.examples.get("klein_bottle").presentation,
+                                 max_seconds=1.0) == (2, 0)
