@@ -218,8 +218,8 @@ class Runner(ABC):
         return None if self._step_limit is None else max(0, self._step_limit - self.steps)
 
     def _seconds_left(self) -> float | None:
-        """Return the seconds this run may still take (None: unbounded)."""
-        return None if self._deadline is None else self._deadline - time.perf_counter()
+        """Return the seconds this run may still take (None: unbounded; never negative)."""
+        return None if self._deadline is None else max(0.0, self._deadline - time.perf_counter())
 
 
 # -- on_budget="return" | "raise": the drivers' choice when a budget runs out ---------------

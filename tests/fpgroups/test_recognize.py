@@ -153,3 +153,22 @@ def test_identify_command(capsys):
     assert main(["identify", "--json", "<a, b | a^2, b^3, (a b)^5>"]) == 0
     assert '"recognized": false' in capsys.readouterr().out
     assert main(["identify", "<a, b | a c>"]) == 2
+
+
+def test_recognize_keeps_its_budget():
+    """Issue 13.10: recognize had no time budget (depth and node bounds only)."""
+    import random
+    import time
+    rng = random.Random(0)
+    g = 16
+    letters = [s * i for i in range(1, g + 1) for s in (1, -1)]
+    P = fg.Presentation([f"x{i}" for i in range(g)],
+                        [fg.Word([rng.choice(letters) for _ in range(rng.randint(4, 12))])
+                         for _ in range(20)])
+    start = time.perf_counter()
+    r = fg.recognize(P, max_seconds=0.5)
+    assert time.perf_counter() - start <= 1.1 * 0.5 + 0.2
+    assert r.name is None and "max_seconds=0.5" in r.reason
+    assert fg.recognize(fg.examples.get("robots3").presentation, max_seconds=5.0).name == "Z x F2"
+    with pytest.raises(fg.InvalidArgumentError, match="max_seconds"):
+        fg.recognize(P, max_seconds=float("nan"))
