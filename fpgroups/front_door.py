@@ -17,6 +17,16 @@ The methods are tried in the order of :data:`METHODS` (a registry of named build
 4. ``dehn-incomplete``: Dehn's algorithm with ``complete=None`` and an
    :class:`~fpgroups.solvers.IncompleteSolverWarning`.
 
+**One budget.** ``budget`` seconds are one deadline for the whole call, passed to every
+method: Tietze simplification gets a tenth of it (once, shared by the methods),
+recognition at most 60 per cent, Knuth-Bendix the rest but a reserve for building Dehn's
+algorithm; a method that cannot finish in time returns None and the next one is tried, so
+the call ends within about 1.1 times the budget plus 0.2 s (relators up to 10^5 letters).
+**Determinism.** Where the answer depends on the budget it depends on work, not on
+wall-clock luck: the ordering search is bounded by :data:`KB_STEPS_PER_SECOND` Knuth-Bendix
+steps per second of budget (the wall clock is only a cap that a machine slower than that
+rate would hit), and recognition by its node bound.
+
 Solvers proven complete are cached per presentation (and options), frozen: no caller can
 change a solver another caller will be handed. Importing this module registers
 :func:`word_problem` as the default decider of :meth:`fpgroups.Isomorphism.verify` and
@@ -44,8 +54,9 @@ from collections import OrderedDict
 from collections.abc import Callable, Iterator
 from typing import Any
 
+from ._runner import deadline_after, seconds_left
 from .dehn import DehnSolver, check_dehn
-from .errors import FPGroupsError, SolverError
+from .errors import BudgetExceededError, FPGroupsError, SolverError
 from .homomorphism import set_default_decider
 from .invariants import abelian_invariants
 from .presentation import Presentation
@@ -66,7 +77,7 @@ from .solvers import (
 )
 from .tietze import simplify as _simplify
 
-__all__ = ["word_problem", "METHODS", "clear_cache"]
+__all__ = ["word_problem", "METHODS", "clear_cache", "KB_STEPS_PER_SECOND"]
 
 
 def word_problem(P: Presentation, budget: float = 2.0, *, processes: int = 1,
@@ -97,7 +108,10 @@ def word_problem(P: Presentation, budget: float = 2.0, *, processes: int = 1,
     ----------
     P : Presentation
     budget : float
-        Seconds for the Knuth-Bendix searches together (default 2).
+        Seconds for the whole call (default 2), one deadline shared by every method (see
+        the module's notes); kept within about 1.1 times it plus 0.2 s. The Knuth-Bendix
+        search is also bounded by ``KB_STEPS_PER_SECOND * budget`` steps, so the same
+        input gives the same solver on every run.
     processes : int
         Worker processes for the ordering search (default 1).
     simplify : bool
@@ -125,8 +139,10 @@ def word_problem(P: Presentation, budget: float = 2.0, *, processes: int = 1,
     """
     if not isinstance(P, Presentation):
         raise SolverError(f"word_problem needs an fpgroups.Presentation, got {type(P).__name__}")
-    if isinstance(budget, bool) or not isinstance(budget, (int, float)) or not budget > 0:
+    if (isinstance(budget, bool) or not isinstance(budget, (int, float)) or not budget > 0
+            or budget == float("inf")):
         raise SolverError(f"budget must be a positive number of seconds, got {budget!r}")
+    deadline = deadline_after(budget, "budget")
     if isinstance(processes, bool) or not isinstance(processes, int) or processes < 1:
         raise SolverError(f"processes must be a positive integer, got {processes!r}")
     if P.is_free():
@@ -137,10 +153,12 @@ def word_problem(P: Presentation, budget: float = 2.0, *, processes: int = 1,
     if cache and key in _CACHE:
         _CACHE.move_to_end(key)
         return _CACHE[key]
+    shared = _Shared(P, budget, deadline, simplify)
     for name, build in METHODS:
         if name == "standard-form" and not recognize:
             continue
-        solver = build(P, budget=budget, processes=processes, simplify=simplify, **options)
+        solver = build(P, budget=budget, processes=processes, simplify=simplify,
+                       deadline=deadline, shared=shared, **options)
         if solver is not None:
             solver._frozen()
             if cache and solver.complete is True:
@@ -156,12 +174,68 @@ def clear_cache() -> None:
     _CACHE.clear()
 
 
-def _simplified(P: Presentation):
-    """``(Q, iso)`` from Tietze simplification, or None when simplification fails."""
-    try:
-        return _simplify(P)
-    except FPGroupsError:
-        return None
+#: Knuth-Bendix steps per second of ``budget`` that the front door's ordering search may
+#: take (a work bound, so the answer does not depend on the machine's load; a machine slower
+#: than this rate is stopped by the wall-clock deadline instead).
+KB_STEPS_PER_SECOND = 200_000
+
+#: Shares of the budget: simplification, recognition (at most), and the reserve kept for
+#: Dehn's algorithm at the end (at most; see :meth:`_Shared.dehn_reserve`).
+SIMPLIFY_SHARE, RECOGNIZE_SHARE, DEHN_RESERVE_SHARE = 0.1, 0.6, 0.25
+
+
+class _Shared:
+    """What the methods of one :func:`word_problem` call share: the deadline and two builds.
+
+    The Tietze simplification (within ``SIMPLIFY_SHARE`` of the budget) and the Dehn
+    solver (linear in the relators) are built at most once per call.
+    """
+
+    def __init__(self, P: Presentation, budget: float, deadline: float | None,
+                 simplify: bool):
+        self.P, self.budget, self.deadline, self.simplify = P, budget, deadline, simplify
+        self._simple: Any = None
+        self._dehn: DehnSolver | None = None
+
+    def left(self) -> float:
+        """Return the seconds left until the deadline (never negative)."""
+        left = seconds_left(self.deadline)
+        return float("inf") if left is None else left
+
+    def simplified(self):
+        """``(Q, iso)`` from Tietze simplification (once), or None when it fails or is off."""
+        if not self.simplify:
+            return None
+        if self._simple is None:
+            try:
+                self._simple = _simplify(self.P, allow_longer=True, max_seconds=min(
+                    self.left(), SIMPLIFY_SHARE * self.budget))
+            except FPGroupsError:
+                self._simple = False
+        return self._simple or None
+
+    def dehn(self) -> DehnSolver:
+        """Return Dehn's algorithm for P (built once)."""
+        if self._dehn is None:
+            self._dehn = DehnSolver(self.P)
+        return self._dehn
+
+    def dehn_reserve(self) -> float:
+        """Return the seconds kept for building Dehn's algorithm (about linear in the relators)."""
+        if self._dehn is not None:
+            return 0.0
+        letters = sum(len(r) for r in self.P.relators)
+        return min(DEHN_RESERVE_SHARE * self.budget, 0.02 + 4e-6 * letters)
+
+
+def _shared_of(P: Presentation, options: dict) -> _Shared:
+    """Return the call's :class:`_Shared` (a fresh one for a builder called on its own)."""
+    shared = options.get("shared")
+    if shared is None:
+        budget = options.get("budget", 2.0)
+        shared = _Shared(P, budget, deadline_after(budget, "budget"),
+                         options.get("simplify", True))
+    return shared
 
 
 #: Largest simplified presentation offered to ``recognize`` by the front door (its
@@ -169,16 +243,20 @@ def _simplified(P: Presentation):
 _RECOGNIZE_MAX_GENERATORS = 4
 
 
-def _standard_form_method(P: Presentation, simplify: bool = True, **_) -> Solver | None:
+def _standard_form_method(P: Presentation, **options) -> Solver | None:
     """Linear-time normal forms when P is recognized as ``Z^m x F_k`` (m >= 1)."""
-    simple = _simplified(P) if simplify else None
+    shared = _shared_of(P, options)
+    simple = shared.simplified()
     Q = simple[0] if simple is not None else P
     if Q.n_generators > _RECOGNIZE_MAX_GENERATORS:
         return None
-    invariants = abelian_invariants(Q)
+    try:
+        invariants = abelian_invariants(Q, max_seconds=shared.left())
+    except BudgetExceededError:
+        return None
     if len(invariants) != Q.n_generators or any(invariants):
         return None  # relators not all in the commutator subgroup: not Z^m x F_k
-    found = _recognize(P)
+    found = _recognize(P, max_seconds=min(shared.left(), RECOGNIZE_SHARE * shared.budget))
     if found.name is None:
         return None
     m, k = _direct_product_shape(found.name)
@@ -196,13 +274,18 @@ def _direct_product_shape(name: str) -> tuple[int | None, int]:
 
 
 def _knuth_bendix_method(P: Presentation, budget: float = 2.0, processes: int = 1,
-                         simplify: bool = True, **_) -> Solver | None:
+                         **options) -> Solver | None:
     """Run one ordering search over three presentations side by side.
 
     They are the simplified presentation Q, P itself, and Q with a generator added by a
-    Tietze move; the first confluent system wins.
+    Tietze move; the first confluent system wins. The search is bounded by
+    ``KB_STEPS_PER_SECOND * budget`` steps and by the deadline less the Dehn reserve.
     """
-    simple = _simplified(P) if simplify else None
+    shared = _shared_of(P, options)
+    simple = shared.simplified()
+    seconds = shared.left() - shared.dehn_reserve()
+    if seconds <= 0:
+        return None
     isos: dict[int, Any] = {}
     streams: list[Iterator[tuple[Presentation, Any]]] = []
     base = P
@@ -216,7 +299,8 @@ def _knuth_bendix_method(P: Presentation, budget: float = 2.0, processes: int = 
     streams.append((P, o) for o in candidate_orderings(P))
     added: dict[int, Any] = {}
     streams.append(new_generator_jobs(base, added))
-    found = search_jobs(interleave(*streams), budget, processes=processes, presentation=P)
+    found = search_jobs(interleave(*streams), seconds, processes=processes, presentation=P,
+                        max_steps=int(KB_STEPS_PER_SECOND * budget))
     if not found.confluent:
         return None
     Q = found.presentation
@@ -229,7 +313,8 @@ def _knuth_bendix_method(P: Presentation, budget: float = 2.0, processes: int = 
     return inner if iso is None else IsomorphicSolver(P, iso, inner)
 
 
-def _dehn_method(P: Presentation, dehn_hypothesis: str | None = None, **_) -> Solver | None:
+def _dehn_method(P: Presentation, dehn_hypothesis: str | None = None, **options
+                 ) -> Solver | None:
     """Dehn's algorithm when proven complete on P, or assumed by the caller's opt-in; else None.
 
     Proven means C'(1/6) (checked by :class:`~fpgroups.dehn.DehnSolver` itself). A
@@ -239,24 +324,28 @@ def _dehn_method(P: Presentation, dehn_hypothesis: str | None = None, **_) -> So
     when it reduces a word to 1, None otherwise). The counterexample search is not run
     without a hypothesis: it can only refute, never prove.
     """
-    solver = DehnSolver(P)
+    shared = _shared_of(P, options)
+    solver = shared.dehn()
     if solver.complete is True:
         return solver
     if dehn_hypothesis is None:
         return None
-    report = check_dehn(P, hypothesis=dehn_hypothesis, max_seconds=2.0)
+    left = shared.left()
+    if left <= 0.01:
+        return None         # no time to look for a counterexample: the hypothesis is unchecked
+    report = check_dehn(P, hypothesis=dehn_hypothesis, max_seconds=min(2.0, left))
     if report.complete is False:
         return None
     return DehnSolver(P, hypothesis=f"{dehn_hypothesis} (not refuted by check_dehn: "
                                     f"{report.reason})")
 
 
-def _dehn_incomplete(P: Presentation, **_) -> Solver | None:
+def _dehn_incomplete(P: Presentation, **options) -> Solver | None:
     """Return the last resort: Dehn's algorithm, not known to be complete (with a warning)."""
     warnings.warn(f"no complete word-problem solver was found for {P}: Dehn's algorithm "
                   "answers True when it proves a word trivial and None otherwise "
                   "(complete=None)", IncompleteSolverWarning, stacklevel=3)
-    return DehnSolver(P)
+    return _shared_of(P, options).dehn()
 
 
 #: The methods tried in order for groups with relations: ``(name, build)`` pairs, where

@@ -263,7 +263,7 @@ class RecognitionSearch(Runner):
         and the step raises :class:`~fpgroups._runner.OutOfBudget` to be resumed.
         """
         left = self._seconds_left()
-        out = simplify(R, max_seconds=left)
+        out = simplify(R, max_seconds=left, allow_longer=True)
         if left is not None and self._budget_spent() == "time":
             raise OutOfBudget("time")
         return out
@@ -407,7 +407,7 @@ def _nielsen_moves(n: int):
                     yield i, j, e, side
 
 
-def _nielsen_child(Q: Presentation, iso: Isomorphism, move, simplified=simplify):
+def _nielsen_child(Q: Presentation, iso: Isomorphism, move, simplified=None):
     """Return ``(R, iso')``: x_i replaced by ``x_i x_j^e`` (side 0) or ``x_j^e x_i``, simplified."""
     i, j, e, side = move
     n = Q.n_generators
@@ -418,7 +418,7 @@ def _nielsen_child(Q: Presentation, iso: Isomorphism, move, simplified=simplify)
     order = list(range(1, n))
     order.insert(i - 1, n)
     R, s3 = relabel(R, order, None, Q.generators)
-    R, s4 = simplified(R)
+    R, s4 = simplify(R, allow_longer=True) if simplified is None else simplified(R)
     return R, iso.then(s1).then(s2).then(s3).then(s4)
 
 

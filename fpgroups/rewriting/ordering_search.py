@@ -187,11 +187,14 @@ def search_orderings(P: Presentation, budget: float = 2.0, *, processes: int = 1
 
 def search_jobs(jobs: Iterable[tuple[Presentation, Ordering]], budget: float = 2.0, *,
                 processes: int = 1, max_rules: int = 4000, quantum: float = 0.0005,
-                presentation: Presentation | None = None) -> OrderingSearch:
+                presentation: Presentation | None = None,
+                max_steps: int | None = None) -> OrderingSearch:
     """Search orderings as :func:`search_orderings` does, for several presentations at once.
 
     The candidates are (presentation, ordering) pairs, for instance of a presentation
-    and its simplification.
+    and its simplification. ``max_steps`` (with ``processes=1``) bounds the race by work
+    as well: when the work runs out before ``budget`` seconds do, the answer is the same
+    on every run (the front door's determinism); ``budget`` stays the wall-clock cap.
 
     The winning system's ``presentation`` says which presentation it is for; the
     result's ``presentation`` is that one (or ``presentation`` when nothing won).
@@ -211,7 +214,7 @@ def search_jobs(jobs: Iterable[tuple[Presentation, Ordering]], budget: float = 2
         found, attempts = _parallel(jobs, budget, processes, max_rules, quantum)
     else:
         race = OrderingRace(jobs, max_rules=max_rules, quantum=quantum)
-        race.run(max_seconds=budget)
+        race.run(max_seconds=budget, max_steps=max_steps)
         found, attempts = race.system(), race.attempts()
     seconds = time.perf_counter() - start
     if found is None:

@@ -48,7 +48,8 @@ __all__ = ["simplify", "clean", "shorten"]
 
 
 def simplify(P: Presentation, *, eliminate: bool = True, max_rounds: int = 10_000,
-             max_seconds: float | None = None) -> tuple[Presentation, Isomorphism]:
+             max_seconds: float | None = None, allow_longer: bool = False
+             ) -> tuple[Presentation, Isomorphism]:
     """Simplify a presentation by Tietze moves.
 
     Parameters
@@ -63,6 +64,12 @@ def simplify(P: Presentation, *, eliminate: bool = True, max_rounds: int = 10_00
         Wall-clock budget (checked inside the searches for a move, so the call ends within
         about 1.1 times it plus 0.2 s); when it runs out, the best presentation reached so
         far is returned with its isomorphism. None (default): no time bound.
+    allow_longer : bool
+        False (default): never return a presentation longer than ``P`` (total relator
+        length, then number of generators); when eliminations made it longer, the
+        shortest presentation met on the way is returned. True: return where the moves
+        ended, fewest generators first (what a search over generating sets wants, such as
+        :func:`~fpgroups.recognition.recognize`'s).
 
     Returns
     -------
@@ -100,7 +107,7 @@ def simplify(P: Presentation, *, eliminate: bool = True, max_rounds: int = 10_00
             break
         Q, step = eliminate_generator(Q, *move)
         iso = iso.then(step)
-    if _size(Q) > best[0]:      # eliminations made it longer: the shortest one met
+    if not allow_longer and _size(Q) > best[0]:   # eliminations made it longer
         Q, iso = best[1], best[2]
     return _prefer_positive(Q, iso)
 
