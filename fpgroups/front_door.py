@@ -340,9 +340,17 @@ def _dehn_method(P: Presentation, dehn_hypothesis: str | None = None, **options
                                     f"{report.reason})")
 
 
+def _brief(P: Presentation) -> str:
+    """Return ``str(P)``, or a short description when it is long (a warning stays short)."""
+    if P.total_length() <= 1000:
+        return str(P)
+    return (f"a presentation with {P.n_generators} generators and {len(P.relators)} relators "
+            f"of total length {P.total_length()}")
+
+
 def _dehn_incomplete(P: Presentation, **options) -> Solver | None:
     """Return the last resort: Dehn's algorithm, not known to be complete (with a warning)."""
-    warnings.warn(f"no complete word-problem solver was found for {P}: Dehn's algorithm "
+    warnings.warn(f"no complete word-problem solver was found for {_brief(P)}: Dehn's algorithm "
                   "answers True when it proves a word trivial and None otherwise "
                   "(complete=None)", IncompleteSolverWarning, stacklevel=3)
     return _shared_of(P, options).dehn()

@@ -182,16 +182,35 @@ def conjugacy_proof(P: Presentation, w: Word, indices: Sequence[int] | None = No
 
 
 def _rotation(d: tuple, c: tuple) -> int | None:
-    """K with ``c == d[k:] + d[:k]``, or None."""
+    """K with ``c == d[k:] + d[:k]``, or None (linear time: Knuth-Morris-Pratt over ``d d``).
+
+    Examples
+    --------
+    >>> _rotation((1, 2, 3), (3, 1, 2)), _rotation((1, 2), (1, 1))
+    (2, None)
+    """
     n = len(d)
     if n != len(c):
         return None
     if n == 0:
         return 0
-    first = c[0]
-    for k in range(n):
-        if d[k] == first and d[k:] + d[:k] == c:
-            return k
+    fail = [0] * n
+    k = 0
+    for i in range(1, n):
+        while k and c[i] != c[k]:
+            k = fail[k - 1]
+        if c[i] == c[k]:
+            k += 1
+        fail[i] = k
+    k = 0
+    for i in range(2 * n - 1):
+        x = d[i % n]
+        while k and x != c[k]:
+            k = fail[k - 1]
+        if x == c[k]:
+            k += 1
+            if k == n:
+                return i - n + 1
     return None
 
 

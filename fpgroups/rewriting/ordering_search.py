@@ -381,7 +381,8 @@ class OrderingRace(Runner):
 
 
 def _label(P: Presentation, o: Ordering) -> str:
-    return f"{o.describe(P.generators)} on {P}" if len(str(P)) < 120 else \
+    short = P.total_length() <= 60 and len(str(P)) < 120   # never print a long one to measure it
+    return f"{o.describe(P.generators)} on {P}" if short else \
         f"{o.describe(P.generators)} on {P.n_generators} generators"
 
 

@@ -80,7 +80,7 @@ def add_relator(P: Presentation, relator: WordInput, proof: Consequence | None =
     n = len(P.relators)
     fwd = tuple(Consequence((Factor(i),)) for i in range(n))
     bwd = fwd + (proof,)
-    return Q, _identity_iso(P, Q, fwd, bwd, f"add relator {P.format(w)}")
+    return Q, _identity_iso(P, Q, fwd, bwd, f"add relator {_brief(P, w)}")
 
 
 def remove_relator(P: Presentation, index: int, proof: Consequence | None = None
@@ -133,7 +133,7 @@ def remove_relator(P: Presentation, index: int, proof: Consequence | None = None
     fwd = tuple(remapped if i == index else Consequence((Factor(new_index[i]),))
                 for i in range(n))
     bwd = tuple(Consequence((Factor(i),)) for i in others)
-    return Q, _identity_iso(P, Q, fwd, bwd, f"remove relator {P.format(r)}")
+    return Q, _identity_iso(P, Q, fwd, bwd, f"remove relator {_brief(P, r)}")
 
 
 def replace_relator(P: Presentation, index: int, relator: WordInput,
@@ -178,7 +178,7 @@ def replace_relator(P: Presentation, index: int, relator: WordInput,
     fwd = tuple(back_proof if i == index else Consequence((Factor(i),)) for i in range(n))
     bwd = tuple(proof if i == index else Consequence((Factor(i),)) for i in range(n))
     return Q, _identity_iso(P, Q, fwd, bwd,
-                            f"replace relator {P.format(old)} by {P.format(w)}")
+                            f"replace relator {_brief(P, old)} by {_brief(P, w)}")
 
 
 def add_generator(P: Presentation, name: str, word: WordInput
@@ -208,7 +208,7 @@ def add_generator(P: Presentation, name: str, word: WordInput
     defining = conjugacy_proof(Q, g.inverse() * w, [len(P.relators)])
     proofs = (fwd_rel, bwd_rel, (_EMPTY,) * n, (_EMPTY,) * n + (defining,))
     iso = Isomorphism(Homomorphism(P, Q, ids), Homomorphism(Q, P, ids + [w]), proofs,
-                      f"add generator {name} = {P.format(w)}")
+                      f"add generator {name} = {_brief(P, w)}")
     return Q, iso
 
 
@@ -303,7 +303,7 @@ def eliminate_generator(P: Presentation, generator: str | int, relator: int | No
         bwd.append(proof.conjugate(psi._apply(conjugators[j])))
     proofs = (tuple(fwd), tuple(bwd), src, (_EMPTY,) * Q.n_generators)
     return Q, Isomorphism(phi, psi, proofs,
-                          f"eliminate {gname} = {P.format(value)} using {P.format(r)}")
+                          f"eliminate {gname} = {_brief(P, value)} using {_brief(P, r)}")
 
 
 def relabel(P: Presentation, order: Sequence[int] | None = None,
@@ -371,6 +371,18 @@ def _index(value, what: str) -> int:
         return operator.index(value)
     except TypeError:
         raise TietzeError(f"{what} must be an integer, got {value!r}") from None
+
+
+#: Longest word written out in full in a move's description (longer ones are abbreviated, so
+#: describing a move costs constant time, not a pass over a relator of 10^5 letters).
+_BRIEF_LETTERS = 200
+
+
+def _brief(P: Presentation, w: Word) -> str:
+    """Return ``P.format(w)``, abbreviated for words over :data:`_BRIEF_LETTERS` letters."""
+    if len(w) <= _BRIEF_LETTERS:
+        return P.format(w)
+    return f"{P.format(w[:20])} ... ({len(w)} letters)"
 
 
 def _need_proof(P: Presentation, w: Word, proof: Consequence | None, what: str

@@ -109,6 +109,8 @@ def simplify(P: Presentation, *, eliminate: bool = True, max_rounds: int = 10_00
         iso = iso.then(step)
     if not allow_longer and _size(Q) > best[0]:   # eliminations made it longer
         Q, iso = best[1], best[2]
+    if past(deadline):
+        return Q, iso       # out of time: the cosmetic last move is skipped
     return _prefer_positive(Q, iso)
 
 
