@@ -459,7 +459,7 @@ AUTOMATON_MAX_STATES = 20_000
 #: Largest symmetrized relator set (in letters, ``2 n^2`` per relator of length ``n``) whose
 #: small cancellation conditions the solver computes; beyond it C'(1/6) is not checked and
 #: the solver is not complete (nothing proven, memory kept linear in the input).
-SMALL_CANCELLATION_MAX_LETTERS = 200_000
+SMALL_CANCELLATION_MAX_LETTERS = 2_000_000
 
 
 def _symmetrized_size(P: Presentation) -> int:

@@ -39,6 +39,7 @@ True
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -48,9 +49,14 @@ from ..proofs import Consequence
 from ..words import Word
 from .._runner import budget_exceeded, check_on_budget
 from ._diagram_search import DehnSearch, _describe_system
-from .cancellation import small_cancellation
+from .algorithm import SMALL_CANCELLATION_MAX_LETTERS, _proven_certificate, _symmetrized_size
 
-__all__ = ['check_dehn', 'DehnCheck']
+__all__ = ['check_dehn', 'DehnCheck', 'SEARCH_MAX_LETTERS']
+
+#: Largest symmetrized relator set (letters of all rotations of the relators and their
+#: inverses, ``2 n^2`` for a relator of length ``n``) that the counterexample search builds;
+#: longer relators get "nothing proven" at once (memory stays linear in the input).
+SEARCH_MAX_LETTERS = 500_000
 
 
 @dataclass(frozen=True)
@@ -207,10 +213,24 @@ def check_dehn(P: Presentation, max_length: int = 12, max_seconds: float = 5.0,
     if max_length < 1 or max_seconds <= 0 or max_candidates < 1:
         raise SolverError(f"check_dehn bounds must be positive (max_length={max_length}, "
                           f"max_seconds={max_seconds}, max_candidates={max_candidates})")
-    sc = small_cancellation(P)
-    if sc.dehn_complete:
-        return DehnCheck(P, True, sc.dehn_certificate, certificate=sc.dehn_certificate,
+    start = time.perf_counter()
+    certificate = _proven_certificate(P)
+    if certificate is not None:
+        return DehnCheck(P, True, certificate, certificate=certificate,
                          searched={"candidates": 0})
+    size = _symmetrized_size(P)
+    if size > SEARCH_MAX_LETTERS:
+        # the search holds every rotation of every relator: refuse to grow past the input
+        reason = (f"nothing proven: the relators are too long for the counterexample search "
+                  f"(their {size} rotation letters exceed SEARCH_MAX_LETTERS="
+                  f"{SEARCH_MAX_LETTERS}; C'(1/6) "
+                  + ("does not hold)" if size <= SMALL_CANCELLATION_MAX_LETTERS else
+                     "was not checked either)"))
+        if hypothesis:
+            reason = (f"assumed by the caller's hypothesis {hypothesis!r}, not proven here; "
+                      f"{reason}")
+        searched = {"candidates": 0, "exhausted": False, "stopped": "SEARCH_MAX_LETTERS"}
+        return DehnCheck(P, None, reason, searched=searched, hypothesis=hypothesis)
     # gluing needs room for a whole relator: raise the bound to the longest one + 2
     longest = max((len(r.cyclically_reduce()) for r in P.relators), default=0)
     max_length = max(max_length, longest + 2)
@@ -218,10 +238,11 @@ def check_dehn(P: Presentation, max_length: int = 12, max_seconds: float = 5.0,
     # then strategy 3 (enumeration with a rewriting system as the triviality oracle) until
     # the budget ends or every length is done; then the diagram search resumes
     search = DehnSearch(P, max_length, max_candidates)
-    search.run_until(lambda s: s.phase != "diagrams", max_seconds / 2)
+    setup = time.perf_counter() - start     # building the search counts against the budget
+    search.run_until(lambda s: s.phase != "diagrams", max(0.0, max_seconds / 2 - setup))
     if search.phase == "diagrams" and search.stopped_by == "time":
         search.next_phase()
-    search.run(max_seconds=max(0.0, max_seconds - search.elapsed))
+    search.run(max_seconds=max(0.0, max_seconds - setup - search.elapsed))
     stats = search.stats()
     found = search.best()
     if found is not None:

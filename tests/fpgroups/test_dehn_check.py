@@ -288,3 +288,26 @@ def test_enumeration_counterexamples_are_trivial_and_bounds_hold(rels):
     if r.proof_kind == "rewriting":
         assert r.system.is_identity(r.counterexample) is True
         assert DehnSolver(P).reduce(r.counterexample)
+
+
+def test_long_relators_keep_the_budget_and_memory():
+    """Issue 13.9: check_dehn(max_seconds=2) overran 2.3x and raised MemoryError at 10^4."""
+    import random
+    import tracemalloc
+    rng = random.Random(5)
+    for n in (10_000, 100_000):
+        r = fg.Word([rng.choice([1, 2, -1, -2]) for _ in range(n)])
+        P = fg.Presentation(["a", "b"], [r])
+        tracemalloc.start()
+        t = time.perf_counter()
+        result = check_dehn(P, max_seconds=2.0)
+        elapsed = time.perf_counter() - t
+        peak = tracemalloc.get_traced_memory()[1]
+        tracemalloc.stop()
+        assert elapsed <= 1.1 * 2.0 + 0.2
+        assert peak < 200 * n          # linear in the input (R* would be 2 n^2 letters)
+        assert result.complete is None and "too long" in result.reason
+    bs23 = fg.Presentation.parse("<a, b | b a^2 b^-1 a^-3>")
+    t = time.perf_counter()
+    check_dehn(bs23, max_seconds=1.0, max_candidates=10**7)
+    assert time.perf_counter() - t <= 1.1 * 1.0 + 0.2
