@@ -18,7 +18,8 @@ The methods are tried in the order of :data:`METHODS` (a registry of named build
    :class:`~fpgroups.solvers.IncompleteSolverWarning`.
 
 **One budget.** ``budget`` seconds are one deadline for the whole call, passed to every
-method: Tietze simplification gets a tenth of it (once, shared by the methods),
+method: Tietze simplification gets a fifth of it in steps (:data:`SIMPLIFY_STEPS_PER_SECOND`,
+once, shared by the methods),
 recognition at most 60 per cent, Knuth-Bendix the rest but a reserve for building Dehn's
 algorithm; a method that cannot finish in time returns None and the next one is tried, so
 the call ends within about 1.1 times the budget plus 0.2 s (relators up to 10^5 letters).
@@ -77,7 +78,8 @@ from .solvers import (
 )
 from .tietze import simplify as _simplify
 
-__all__ = ["word_problem", "METHODS", "clear_cache", "KB_STEPS_PER_SECOND"]
+__all__ = ["word_problem", "METHODS", "clear_cache", "KB_STEPS_PER_SECOND",
+           "SIMPLIFY_STEPS_PER_SECOND"]
 
 
 def word_problem(P: Presentation, budget: float = 2.0, *, processes: int = 1,
@@ -154,6 +156,8 @@ def word_problem(P: Presentation, budget: float = 2.0, *, processes: int = 1,
         _CACHE.move_to_end(key)
         return _CACHE[key]
     shared = _Shared(P, budget, deadline, simplify)
+    if P.total_length() > _DEHN_FIRST_LETTERS:
+        shared.dehn()   # the fallback, linear in the relators: built first, inside the budget
     for name, build in METHODS:
         if name == "standard-form" and not recognize:
             continue
@@ -179,9 +183,19 @@ def clear_cache() -> None:
 #: than this rate is stopped by the wall-clock deadline instead).
 KB_STEPS_PER_SECOND = 200_000
 
+#: Tietze simplification steps (candidate moves examined) per second of the simplification's
+#: share; the wall-clock cap is three times that share, so on any machine up to three times
+#: slower than the nominal rate the steps, not the clock, decide where it stops.
+SIMPLIFY_STEPS_PER_SECOND = 300_000
+
 #: Shares of the budget: simplification, recognition (at most), and the reserve kept for
 #: Dehn's algorithm at the end (at most; see :meth:`_Shared.dehn_reserve`).
-SIMPLIFY_SHARE, RECOGNIZE_SHARE, DEHN_RESERVE_SHARE = 0.1, 0.6, 0.25
+SIMPLIFY_SHARE, RECOGNIZE_SHARE, DEHN_RESERVE_SHARE = 0.2, 0.6, 0.25
+
+
+#: Presentations longer than this (total relator length) get Dehn's algorithm, the fallback
+#: whose construction is linear in the relators, built first so the others get what is left.
+_DEHN_FIRST_LETTERS = 20_000
 
 
 class _Shared:
@@ -206,10 +220,14 @@ class _Shared:
         """``(Q, iso)`` from Tietze simplification (once), or None when it fails or is off."""
         if not self.simplify:
             return None
+        steps = int(SIMPLIFY_STEPS_PER_SECOND * SIMPLIFY_SHARE * self.budget)
+        if self._simple is None and self.P.total_length() > steps:
+            self._simple = False    # reading the relators alone would spend the steps
         if self._simple is None:
             try:
-                self._simple = _simplify(self.P, allow_longer=True, max_seconds=min(
-                    self.left(), SIMPLIFY_SHARE * self.budget))
+                self._simple = _simplify(
+                    self.P, allow_longer=True, max_steps=steps,
+                    max_seconds=min(self.left(), 3 * SIMPLIFY_SHARE * self.budget))
             except FPGroupsError:
                 self._simple = False
         return self._simple or None

@@ -48,8 +48,8 @@ __all__ = ["simplify", "clean", "shorten"]
 
 
 def simplify(P: Presentation, *, eliminate: bool = True, max_rounds: int = 10_000,
-             max_seconds: float | None = None, allow_longer: bool = False
-             ) -> tuple[Presentation, Isomorphism]:
+             max_seconds: float | None = None, allow_longer: bool = False,
+             max_steps: int | None = None) -> tuple[Presentation, Isomorphism]:
     """Simplify a presentation by Tietze moves.
 
     Parameters
@@ -64,6 +64,10 @@ def simplify(P: Presentation, *, eliminate: bool = True, max_rounds: int = 10_00
         Wall-clock budget (checked inside the searches for a move, so the call ends within
         about 1.1 times it plus 0.2 s); when it runs out, the best presentation reached so
         far is returned with its isomorphism. None (default): no time bound.
+    max_steps : int, optional
+        Work budget: candidate substitutions and eliminations examined. A run bounded by
+        steps stops at the same point on every machine (the front door's determinism);
+        ``max_seconds`` is then the wall-clock cap. None (default): no bound.
     allow_longer : bool
         False (default): never return a presentation longer than ``P`` (total relator
         length, then number of generators); when eliminations made it longer, the
@@ -88,30 +92,50 @@ def simplify(P: Presentation, *, eliminate: bool = True, max_rounds: int = 10_00
         raise TietzeError(f"simplify needs an fpgroups.Presentation, got {type(P).__name__}")
     if isinstance(max_rounds, bool) or not isinstance(max_rounds, int) or max_rounds < 0:
         raise TietzeError(f"max_rounds must be a non-negative integer, got {max_rounds!r}")
-    deadline = deadline_after(max_seconds)
+    if max_steps is not None and (isinstance(max_steps, bool) or not isinstance(max_steps, int)
+                                  or max_steps < 0):
+        raise TietzeError(f"max_steps must be a non-negative integer or None, got {max_steps!r}")
+    budget = _Budget(deadline_after(max_seconds), max_steps)
     Q, iso = relabel(P)  # identity move: the chain always has a start
     best = (_size(Q), Q, iso)
     for _ in range(max_rounds):
-        if past(deadline):
+        if budget.spent():
             break
         Q, iso = clean(Q, iso)
         best = min(best, (_size(Q), Q, iso), key=lambda b: b[0])
-        Q, iso, shortened = shorten(Q, iso, deadline=deadline)
+        Q, iso, shortened = shorten(Q, iso, budget=budget)
         if shortened:
             best = min(best, (_size(Q), Q, iso), key=lambda b: b[0])
             continue
-        if not eliminate or past(deadline):
+        if not eliminate or budget.spent():
             break
-        move = _best_elimination(Q, deadline)
+        move = _best_elimination(Q, budget)
         if move is None:
             break
         Q, step = eliminate_generator(Q, *move)
         iso = iso.then(step)
     if not allow_longer and _size(Q) > best[0]:   # eliminations made it longer
         Q, iso = best[1], best[2]
-    if past(deadline):
-        return Q, iso       # out of time: the cosmetic last move is skipped
+    if budget.spent():
+        return Q, iso       # out of budget: the cosmetic last move is skipped
     return _prefer_positive(Q, iso)
+
+
+class _Budget:
+    """A wall-clock deadline and a count of steps left, spent by the move searches."""
+
+    def __init__(self, deadline: float | None = None, steps: int | None = None):
+        self.deadline, self.steps = deadline, steps
+
+    def spend(self, n: int = 1) -> bool:
+        """Count ``n`` steps of work; return True when the budget is spent."""
+        if self.steps is not None:
+            self.steps -= n
+        return self.spent()
+
+    def spent(self) -> bool:
+        """Return True when the steps or the time have run out."""
+        return (self.steps is not None and self.steps < 0) or past(self.deadline)
 
 
 def _size(Q: Presentation) -> tuple[int, int]:
@@ -148,14 +172,14 @@ def clean(Q: Presentation, iso: Isomorphism) -> tuple[Presentation, Isomorphism]
     return Q, iso
 
 
-def shorten(Q: Presentation, iso: Isomorphism, *, deadline: float | None = None
+def shorten(Q: Presentation, iso: Isomorphism, *, budget: _Budget | None = None
             ) -> tuple[Presentation, Isomorphism, bool]:
     """Apply the best length-reducing substitution, if any (relators cyclically reduced).
 
-    ``deadline`` (a ``time.perf_counter()`` value) stops the search early; the best
-    substitution found by then is applied.
+    ``budget`` (the simplification's steps and deadline) stops the search early; the
+    best substitution found by then is applied.
     """
-    found = _best_substitution(Q.relators, deadline)
+    found = _best_substitution(Q.relators, budget or _Budget())
     if found is None:
         return Q, iso, False
     i, j, p, e, q, L = found
@@ -173,12 +197,12 @@ def shorten(Q: Presentation, iso: Isomorphism, *, deadline: float | None = None
     return Q, iso.then(step), True
 
 
-def _best_substitution(rels: tuple[Word, ...], deadline: float | None = None):
+def _best_substitution(rels: tuple[Word, ...], budget: _Budget):
     """(i, j, p, e, q, L): the substitution shortening relator i most, or None.
 
     Relator i read cyclically from position p agrees for L letters with the rotation
     by q of relator j to the power e, and 2L > len(relator j). Rotations are read by
-    index (memory linear in the relators); ``deadline`` ends the search early.
+    index (memory linear in the relators); ``budget`` ends the search early.
     """
     rotations: dict[int, list[tuple[int, int, int, tuple]]] = {}
     for j, rj in enumerate(rels):
@@ -193,9 +217,10 @@ def _best_substitution(rels: tuple[Word, ...], deadline: float | None = None):
         if n == 0:
             continue
         for p in range(n):
-            if past(deadline):
+            candidates = rotations.get(t[p], ())
+            if budget.spend(1 + len(candidates)):
                 return best
-            for j, e, q, D in rotations.get(t[p], ()):
+            for j, e, q, D in candidates:
                 if j == i:
                     continue
                 m = len(D)
@@ -216,15 +241,15 @@ def _best_substitution(rels: tuple[Word, ...], deadline: float | None = None):
     return best
 
 
-def _best_elimination(Q: Presentation, deadline: float | None = None):
+def _best_elimination(Q: Presentation, budget: _Budget):
     """Return the (generator, relator) whose elimination grows the total length least, or None.
 
-    ``deadline`` ends the search early (with the best move found so far, or None).
+    ``budget`` ends the search early (with the best move found so far, or None).
     """
     best, best_key = None, None
     rels = Q.relators
     for k, r in enumerate(rels):
-        if past(deadline):
+        if budget.spend(1 + len(r)):
             return best
         counts: dict[int, int] = {}
         for x in r:

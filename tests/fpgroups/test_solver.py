@@ -257,3 +257,72 @@ def test_isomorphic_solver_refuses_an_isomorphism_it_cannot_prove():
         fg.IsomorphicSolver(P, "iso", word_problem(Q))
     R, iso = fg.simplify(fg.Presentation.parse("<a, b, c | a b c^-1, [a, b]>"))
     assert fg.IsomorphicSolver(iso.source, iso, word_problem(R)).equal("c", "b a") is True
+
+
+# -- one budget, deterministic answers (issue 13.9, 13.16) -------------------------------------
+def _order_480_with_long_relators(seed=0, length=120):
+    """S5 x Z/4 (order 480), each relator lengthened past ``length`` letters by Tietze moves.
+
+    Relator i becomes r_i * u^-1 r_j u (j != i, another current relator, u random), so the
+    group never changes; the relators end up between 120 and 240 letters long.
+    """
+    import random
+    base = fg.Presentation.parse("<a, b, c | a^2, b^5, (a b)^4, (a b^-1 a b)^3, c^4, [a, c], "
+                                 "[b, c]>")
+    rng = random.Random(seed)
+    rels = list(base.relators)
+    for i in range(len(rels)):
+        while len(rels[i]) < length:
+            j = rng.choice([k for k in range(len(rels)) if k != i])
+            u = fg.Word([rng.choice([1, 2, 3, -1, -2, -3]) for _ in range(rng.randint(3, 8))])
+            w = rels[i] * rels[j].conjugate(u)
+            if len(w) > len(rels[i]):
+                rels[i] = w
+    return fg.Presentation(["a", "b", "c"], rels)
+
+
+def test_same_input_same_solver_on_every_run():
+    """A group of order 480 with relators of length 120 completed in 15 of 20 identical calls
+    of word_problem(P, budget=2.0) and fell back to Dehn in the other 5."""
+    import time
+    P = _order_480_with_long_relators()
+    assert min(len(r) for r in P.relators) >= 120
+    seen = set()
+    for _ in range(4):
+        start = time.perf_counter()
+        s = fg.word_problem(P, budget=2.0, cache=False)
+        assert time.perf_counter() - start <= 1.1 * 2.0 + 0.2
+        cert = s.certificate
+        seen.add((s.method, s.complete, str(cert.get("ordering")), tuple(cert.get("rules", ()))))
+    assert len(seen) == 1
+    method, complete, _, _ = seen.pop()
+    assert (method, complete) == ("knuth-bendix", True)
+    inner = s.inner if isinstance(s, IsomorphicSolver) else s
+    assert inner.system.size() == 480
+
+
+@pytest.mark.parametrize("n,k", [(1_000, 3), (10_000, 2), (100_000, 1)])
+def test_word_problem_keeps_one_budget_on_long_relators(n, k):
+    """word_problem(P, budget=1.0) spent 10x its budget on long relators (simplification,
+    recognition and the Dehn automaton were outside it; the automaton was cubic)."""
+    import random
+    import time
+    import tracemalloc
+    import warnings
+    rng = random.Random(n)
+    P = fg.Presentation(["a", "b", "c"], [fg.Word([rng.choice([1, 2, 3, -1, -2, -3])
+                                                   for _ in range(n)]) for _ in range(k)])
+    start = time.perf_counter()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", fg.IncompleteSolverWarning)
+        s = fg.word_problem(P, budget=1.0, cache=False)
+    assert time.perf_counter() - start <= 1.1 * 1.0 + 0.2
+    assert s.is_identity(P.relators[0].conjugate(P.word("a b"))) is True
+    if n == 10_000:           # memory linear in the input (tracemalloc slows it: no timing)
+        tracemalloc.start()
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", fg.IncompleteSolverWarning)
+            fg.word_problem(P, budget=1.0, cache=False)
+        peak = tracemalloc.get_traced_memory()[1]
+        tracemalloc.stop()
+        assert peak < 3_000 * n * k
