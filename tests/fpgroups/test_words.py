@@ -224,3 +224,25 @@ def test_agrees_with_sympy(seq):
     for sym, exp in e.array_form:
         flat += [(1 if str(sym) == "a" else 2) * (1 if exp > 0 else -1)] * abs(exp)
     assert tuple(flat) == ours.letters
+
+
+# -- cyclic normal form in linear time (issue 13.9) ------------------------------------------
+@given(words())
+def test_cyclic_normal_form_is_the_least_rotation_of_the_word_or_its_inverse(w):
+    core = w.cyclically_reduce()
+    rotations = [r for base in (core, core.inverse()) for r in base.cyclic_permutations()]
+    assert w.cyclic_normal_form() == min(rotations, key=Word.shortlex_key)
+
+
+def test_cyclic_normal_form_memory_is_linear():
+    """It materialized every rotation: quadratic memory (10^5 letters: 10^10 integers)."""
+    import random
+    import tracemalloc
+    rng = random.Random(1)
+    w = Word([rng.choice([1, 2, -1, -2]) for _ in range(100_000)])
+    tracemalloc.start()
+    nf = w.cyclic_normal_form()
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    assert peak < 100 * len(w)
+    assert len(nf) == len(w.cyclically_reduce())
