@@ -192,9 +192,10 @@ def search_jobs(jobs: Iterable[tuple[Presentation, Ordering]], budget: float = 2
     """Search orderings as :func:`search_orderings` does, for several presentations at once.
 
     The candidates are (presentation, ordering) pairs, for instance of a presentation
-    and its simplification. ``max_steps`` (with ``processes=1``) bounds the race by work
-    as well: when the work runs out before ``budget`` seconds do, the answer is the same
-    on every run (the front door's determinism); ``budget`` stays the wall-clock cap.
+    and its simplification. ``max_steps`` bounds the race by work as well (with
+    ``processes > 1``, each worker's race over its share): when the work runs out before
+    ``budget`` seconds do, the answer is the same on every run (the front door's
+    determinism); ``budget`` stays the wall-clock cap.
 
     The winning system's ``presentation`` says which presentation it is for; the
     result's ``presentation`` is that one (or ``presentation`` when nothing won).
@@ -203,7 +204,7 @@ def search_jobs(jobs: Iterable[tuple[Presentation, Ordering]], budget: float = 2
     --------
     >>> import fpgroups as fg
     >>> P = fg.examples.get("heisenberg").presentation
-    >>> Q, iso = fg.simplify(P)
+    >>> Q, iso = fg.simplify(P, allow_longer=True)     # two generators, longer relators
     >>> jobs = interleave(((Q, o) for o in candidate_orderings(Q)),
     ...                   ((P, o) for o in candidate_orderings(P)))
     >>> search_jobs(jobs, budget=2.0).presentation == P
@@ -211,7 +212,7 @@ def search_jobs(jobs: Iterable[tuple[Presentation, Ordering]], budget: float = 2
     """
     start = time.perf_counter()
     if processes > 1 and hasattr(os, "fork"):
-        found, attempts = _parallel(jobs, budget, processes, max_rules, quantum)
+        found, attempts = _parallel(jobs, budget, processes, max_rules, quantum, max_steps)
     else:
         race = OrderingRace(jobs, max_rules=max_rules, quantum=quantum)
         race.run(max_seconds=budget, max_steps=max_steps)
@@ -386,7 +387,7 @@ def _label(P: Presentation, o: Ordering) -> str:
         f"{o.describe(P.generators)} on {P.n_generators} generators"
 
 
-def _parallel(jobs, budget, processes, max_rules, quantum):
+def _parallel(jobs, budget, processes, max_rules, quantum, max_steps=None):
     """Fork workers over disjoint shares of the candidates.
 
     The winner is the success with the least (round, job index), accepted once every
@@ -405,7 +406,7 @@ def _parallel(jobs, budget, processes, max_rules, quantum):
             os.close(r)
             code = 0
             try:
-                _worker(jobs, w, processes, max_rules, quantum, deadline, wfd)
+                _worker(jobs, w, processes, max_rules, quantum, deadline, wfd, max_steps)
             except BaseException:
                 code = 1
             os._exit(code)
@@ -474,7 +475,7 @@ def _parallel(jobs, budget, processes, max_rules, quantum):
     return result, [Attempt(*rec[1:]) for rec in merged]
 
 
-def _worker(jobs, worker, workers, max_rules, quantum, deadline, fd):
+def _worker(jobs, worker, workers, max_rules, quantum, deadline, fd, max_steps=None):
     """One worker of :func:`_parallel`: a race over its share, reporting each round."""
     import pickle
 
@@ -489,14 +490,15 @@ def _worker(jobs, worker, workers, max_rules, quantum, deadline, fd):
     while True:
         current = race.round
         race.run_until(lambda race, current=current: race.round != current,
-                       max(0.0, deadline - time.perf_counter()))
+                       max(0.0, deadline - time.perf_counter()),
+                       max_steps=None if max_steps is None else max(0, max_steps - race.steps))
         records = [[i, *race._records[i]] for i in sorted(race._records)]
         if race.winner is not None:
             kb = race.winner
             send(("won", race.winner_round, race.winner_index, dict(kb.rules), kb.ordering,
                   kb.elapsed, records))
             return
-        if race.stopped_by != "predicate":   # finished without a winner, or out of time
+        if race.stopped_by != "predicate":   # finished without a winner, out of time or steps
             send(("end", records))
             return
         send(("round", current))
