@@ -25,8 +25,8 @@ algorithm; a method that cannot finish in time returns None and the next one is 
 the call ends within about 1.1 times the budget plus 0.2 s (relators up to 10^5 letters).
 **Determinism.** Where the answer depends on the budget it depends on work, not on
 wall-clock luck: the ordering search is bounded by :data:`KB_STEPS_PER_SECOND` Knuth-Bendix
-steps per second of budget (the wall clock is only a cap that a machine slower than that
-rate would hit), and recognition by its node bound.
+steps per second of its share :data:`KB_SHARE` of the budget (the wall clock is only a cap,
+which a machine slower than that rate would hit), and recognition by its node bound.
 
 Solvers proven complete are cached per presentation (and options), frozen: no caller can
 change a solver another caller will be handed. Importing this module registers
@@ -112,7 +112,7 @@ def word_problem(P: Presentation, budget: float = 2.0, *, processes: int = 1,
     budget : float
         Seconds for the whole call (default 2), one deadline shared by every method (see
         the module's notes); kept within about 1.1 times it plus 0.2 s. The Knuth-Bendix
-        search is also bounded by ``KB_STEPS_PER_SECOND * budget`` steps, so the same
+        search is also bounded by ``KB_STEPS_PER_SECOND * KB_SHARE * budget`` steps, so the same
         input gives the same solver on every run.
     processes : int
         Worker processes for the ordering search (default 1).
@@ -181,7 +181,7 @@ def clear_cache() -> None:
 #: Knuth-Bendix steps per second of ``budget`` that the front door's ordering search may
 #: take (a work bound, so the answer does not depend on the machine's load; a machine slower
 #: than this rate is stopped by the wall-clock deadline instead).
-KB_STEPS_PER_SECOND = 200_000
+KB_STEPS_PER_SECOND = 350_000
 
 #: Tietze simplification steps (candidate moves examined) per second of the simplification's
 #: share; the wall-clock cap is three times that share, so on any machine up to three times
@@ -192,10 +192,14 @@ SIMPLIFY_STEPS_PER_SECOND = 300_000
 #: Dehn's algorithm at the end (at most; see :meth:`_Shared.dehn_reserve`).
 SIMPLIFY_SHARE, RECOGNIZE_SHARE, DEHN_RESERVE_SHARE = 0.2, 0.6, 0.25
 
+#: Share of the budget that the ordering search's steps stand for (at
+#: :data:`KB_STEPS_PER_SECOND`): what is left after simplification and a margin.
+KB_SHARE = 0.6
+
 
 #: Presentations longer than this (total relator length) get Dehn's algorithm, the fallback
 #: whose construction is linear in the relators, built first so the others get what is left.
-_DEHN_FIRST_LETTERS = 20_000
+_DEHN_FIRST_LETTERS = 1_000
 
 
 class _Shared:
@@ -297,11 +301,13 @@ def _knuth_bendix_method(P: Presentation, budget: float = 2.0, processes: int = 
 
     They are the simplified presentation Q, P itself, and Q with a generator added by a
     Tietze move; the first confluent system wins. The search is bounded by
-    ``KB_STEPS_PER_SECOND * budget`` steps and by the deadline less the Dehn reserve.
+    ``KB_STEPS_PER_SECOND * KB_SHARE * budget`` steps and by the deadline less the Dehn
+    reserve.
     """
     shared = _shared_of(P, options)
     simple = shared.simplified()
-    seconds = shared.left() - shared.dehn_reserve()
+    # the race stops within its steps; 5 per cent of the budget covers building the solver
+    seconds = shared.left() - shared.dehn_reserve() - 0.05 * budget
     if seconds <= 0:
         return None
     isos: dict[int, Any] = {}
@@ -318,7 +324,7 @@ def _knuth_bendix_method(P: Presentation, budget: float = 2.0, processes: int = 
     added: dict[int, Any] = {}
     streams.append(new_generator_jobs(base, added))
     found = search_jobs(interleave(*streams), seconds, processes=processes, presentation=P,
-                        max_steps=int(KB_STEPS_PER_SECOND * budget))
+                        max_steps=int(KB_STEPS_PER_SECOND * KB_SHARE * budget))
     if not found.confluent:
         return None
     Q = found.presentation
