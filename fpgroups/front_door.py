@@ -19,10 +19,11 @@ The methods are tried in the order of :data:`METHODS` (a registry of named build
 
 **One budget.** ``budget`` seconds are one deadline for the whole call, passed to every
 method: Tietze simplification gets a fifth of it in steps (:data:`SIMPLIFY_STEPS_PER_SECOND`,
-once, shared by the methods),
-recognition at most 60 per cent, Knuth-Bendix the rest but a reserve for building Dehn's
-algorithm; a method that cannot finish in time returns None and the next one is tried, so
-the call ends within about 1.1 times the budget plus 0.2 s (relators up to 10^5 letters).
+once, shared by the methods), recognition (at most 4 generators, bounded by its node bound)
+what it needs, Knuth-Bendix the rest but a reserve for building Dehn's algorithm (built
+first when the relators are long); a method that cannot finish in time returns None and
+the next one is tried, so the call ends within about 1.1 times the budget plus 0.2 s
+(relators up to 10^5 letters).
 **Determinism.** Where the answer depends on the budget it depends on work, not on
 wall-clock luck: the ordering search is bounded by :data:`KB_STEPS_PER_SECOND` Knuth-Bendix
 steps per second of its share :data:`KB_SHARE` of the budget (the wall clock is only a cap,
@@ -188,9 +189,9 @@ KB_STEPS_PER_SECOND = 350_000
 #: slower than the nominal rate the steps, not the clock, decide where it stops.
 SIMPLIFY_STEPS_PER_SECOND = 300_000
 
-#: Shares of the budget: simplification, recognition (at most), and the reserve kept for
+#: Shares of the budget: simplification, and the reserve kept for
 #: Dehn's algorithm at the end (at most; see :meth:`_Shared.dehn_reserve`).
-SIMPLIFY_SHARE, RECOGNIZE_SHARE, DEHN_RESERVE_SHARE = 0.2, 0.6, 0.25
+SIMPLIFY_SHARE, DEHN_RESERVE_SHARE = 0.2, 0.25
 
 #: Share of the budget that the ordering search's steps stand for (at
 #: :data:`KB_STEPS_PER_SECOND`): what is left after simplification and a margin.
@@ -278,7 +279,10 @@ def _standard_form_method(P: Presentation, **options) -> Solver | None:
         return None
     if len(invariants) != Q.n_generators or any(invariants):
         return None  # relators not all in the commutator subgroup: not Z^m x F_k
-    found = _recognize(P, max_seconds=min(shared.left(), RECOGNIZE_SHARE * shared.budget))
+    # bounded by its own node bound (work, the same on every run); the clock only caps it at
+    # the deadline less the reserves, so load does not change which method answers
+    found = _recognize(P, max_seconds=max(0.0, shared.left() - shared.dehn_reserve()
+                                          - 0.05 * shared.budget))
     if found.name is None:
         return None
     m, k = _direct_product_shape(found.name)
