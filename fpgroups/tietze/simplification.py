@@ -11,8 +11,12 @@ Robertson): repeat
 3. *eliminate*: among the generators occurring exactly once in some relator, eliminate
    the one whose substitution grows the total relator length least;
 
-until nothing changes. Every step is a move of :mod:`fpgroups.tietze` carrying explicit
-proofs, so the returned isomorphism verifies by free reduction alone.
+until nothing changes (or ``max_seconds`` runs out: every intermediate presentation is a
+valid result, so the run stops where it is). Every step is a move of :mod:`fpgroups.tietze`
+carrying explicit proofs, so the returned isomorphism verifies by free reduction alone. The
+result is never longer than the input: when eliminations made it longer (total relator
+length, then number of generators), the shortest presentation met on the way is returned.
+Memory stays linear in the input (rotations are read by index, never materialized).
 
 Examples
 --------
@@ -32,6 +36,7 @@ program", in *Computational Group Theory* (1984), 69-73; GAP's ``tietze.gi``.
 
 from __future__ import annotations
 
+from .._runner import deadline_after, past
 from ..errors import TietzeError
 from ..homomorphism import Isomorphism
 from ..presentation import Presentation
@@ -42,8 +47,9 @@ from .moves import eliminate_generator, relabel, remove_relator, replace_relator
 __all__ = ["simplify", "clean", "shorten"]
 
 
-def simplify(P: Presentation, *, eliminate: bool = True, max_rounds: int = 10_000
-             ) -> tuple[Presentation, Isomorphism]:
+def simplify(P: Presentation, *, eliminate: bool = True, max_rounds: int = 10_000,
+             max_seconds: float | None = None, allow_longer: bool = False,
+             max_steps: int | None = None) -> tuple[Presentation, Isomorphism]:
     """Simplify a presentation by Tietze moves.
 
     Parameters
@@ -54,6 +60,20 @@ def simplify(P: Presentation, *, eliminate: bool = True, max_rounds: int = 10_00
     max_rounds : int
         A bound on the number of moves (each move shortens or removes something, so the
         procedure terminates anyway; the bound only guards against surprises).
+    max_seconds : float, optional
+        Wall-clock budget (checked inside the searches for a move, so the call ends within
+        about 1.1 times it plus 0.2 s); when it runs out, the best presentation reached so
+        far is returned with its isomorphism. None (default): no time bound.
+    max_steps : int, optional
+        Work budget: candidate substitutions and eliminations examined. A run bounded by
+        steps stops at the same point on every machine (the front door's determinism);
+        ``max_seconds`` is then the wall-clock cap. None (default): no bound.
+    allow_longer : bool
+        False (default): never return a presentation longer than ``P`` (total relator
+        length, then number of generators); when eliminations made it longer, the
+        shortest presentation met on the way is returned. True: return where the moves
+        ended, fewest generators first (what a search over generating sets wants, such as
+        :func:`~fpgroups.recognition.recognize`'s).
 
     Returns
     -------
@@ -72,20 +92,55 @@ def simplify(P: Presentation, *, eliminate: bool = True, max_rounds: int = 10_00
         raise TietzeError(f"simplify needs an fpgroups.Presentation, got {type(P).__name__}")
     if isinstance(max_rounds, bool) or not isinstance(max_rounds, int) or max_rounds < 0:
         raise TietzeError(f"max_rounds must be a non-negative integer, got {max_rounds!r}")
+    if max_steps is not None and (isinstance(max_steps, bool) or not isinstance(max_steps, int)
+                                  or max_steps < 0):
+        raise TietzeError(f"max_steps must be a non-negative integer or None, got {max_steps!r}")
+    budget = _Budget(deadline_after(max_seconds), max_steps)
     Q, iso = relabel(P)  # identity move: the chain always has a start
+    best = (_size(Q), Q, iso)
     for _ in range(max_rounds):
-        Q, iso = clean(Q, iso)
-        Q, iso, shortened = shorten(Q, iso)
-        if shortened:
-            continue
-        if not eliminate:
+        if budget.spent():
             break
-        move = _best_elimination(Q)
+        Q, iso = clean(Q, iso)
+        best = min(best, (_size(Q), Q, iso), key=lambda b: b[0])
+        Q, iso, shortened = shorten(Q, iso, budget=budget)
+        if shortened:
+            best = min(best, (_size(Q), Q, iso), key=lambda b: b[0])
+            continue
+        if not eliminate or budget.spent():
+            break
+        move = _best_elimination(Q, budget)
         if move is None:
             break
         Q, step = eliminate_generator(Q, *move)
         iso = iso.then(step)
+    if not allow_longer and _size(Q) > best[0]:   # eliminations made it longer
+        Q, iso = best[1], best[2]
+    if budget.spent():
+        return Q, iso       # out of budget: the cosmetic last move is skipped
     return _prefer_positive(Q, iso)
+
+
+class _Budget:
+    """A wall-clock deadline and a count of steps left, spent by the move searches."""
+
+    def __init__(self, deadline: float | None = None, steps: int | None = None):
+        self.deadline, self.steps = deadline, steps
+
+    def spend(self, n: int = 1) -> bool:
+        """Count ``n`` steps of work; return True when the budget is spent."""
+        if self.steps is not None:
+            self.steps -= n
+        return self.spent()
+
+    def spent(self) -> bool:
+        """Return True when the steps or the time have run out."""
+        return (self.steps is not None and self.steps < 0) or past(self.deadline)
+
+
+def _size(Q: Presentation) -> tuple[int, int]:
+    """Return what "shorter" means: (total relator length, number of generators)."""
+    return (Q.total_length(), Q.n_generators)
 
 
 def _prefer_positive(Q: Presentation, iso: Isomorphism) -> tuple[Presentation, Isomorphism]:
@@ -117,9 +172,14 @@ def clean(Q: Presentation, iso: Isomorphism) -> tuple[Presentation, Isomorphism]
     return Q, iso
 
 
-def shorten(Q: Presentation, iso: Isomorphism) -> tuple[Presentation, Isomorphism, bool]:
-    """Apply the best length-reducing substitution, if any (relators cyclically reduced)."""
-    found = _best_substitution(Q.relators)
+def shorten(Q: Presentation, iso: Isomorphism, *, budget: _Budget | None = None
+            ) -> tuple[Presentation, Isomorphism, bool]:
+    """Apply the best length-reducing substitution, if any (relators cyclically reduced).
+
+    ``budget`` (the simplification's steps and deadline) stops the search early; the
+    best substitution found by then is applied.
+    """
+    found = _best_substitution(Q.relators, budget or _Budget())
     if found is None:
         return Q, iso, False
     i, j, p, e, q, L = found
@@ -137,19 +197,19 @@ def shorten(Q: Presentation, iso: Isomorphism) -> tuple[Presentation, Isomorphis
     return Q, iso.then(step), True
 
 
-def _best_substitution(rels: tuple[Word, ...]):
+def _best_substitution(rels: tuple[Word, ...], budget: _Budget):
     """(i, j, p, e, q, L): the substitution shortening relator i most, or None.
 
     Relator i read cyclically from position p agrees for L letters with the rotation
-    by q of relator j to the power e, and 2L > len(relator j).
+    by q of relator j to the power e, and 2L > len(relator j). Rotations are read by
+    index (memory linear in the relators); ``budget`` ends the search early.
     """
     rotations: dict[int, list[tuple[int, int, int, tuple]]] = {}
     for j, rj in enumerate(rels):
         m = len(rj)
         for e, D in ((1, rj.letters), (-1, rj.inverse().letters)):
             for q in range(m):
-                R = D[q:] + D[:q]
-                rotations.setdefault(R[0], []).append((j, e, q, R))
+                rotations.setdefault(D[q], []).append((j, e, q, D))
     best, best_gain = None, 0
     for i, ri in enumerate(rels):
         t = ri.letters
@@ -157,29 +217,40 @@ def _best_substitution(rels: tuple[Word, ...]):
         if n == 0:
             continue
         for p in range(n):
-            for j, e, q, R in rotations.get(t[p], ()):
+            candidates = rotations.get(t[p], ())
+            if budget.spend(1 + len(candidates)):
+                return best
+            for j, e, q, D in candidates:
                 if j == i:
                     continue
-                m = len(R)
+                m = len(D)
+                if 2 * min(m, n) <= m:
+                    continue
                 L = 1
                 limit = min(m, n)
-                while L < limit and t[(p + L) % n] == R[L]:
+                while L < limit and t[(p + L) % n] == D[(q + L) % m]:
                     L += 1
                 if 2 * L <= m:
                     continue
                 Rt = Word._from_reduced(t[p:] + t[:p])
-                new = Word._from_reduced(R).inverse() * Rt
+                R = Word._from_reduced(D[q:] + D[:q])
+                new = R.inverse() * Rt
                 gain = n - len(new.cyclically_reduce())
                 if gain > best_gain:
                     best, best_gain = (i, j, p, e, q, L), gain
     return best
 
 
-def _best_elimination(Q: Presentation):
-    """Return the (generator, relator) whose elimination grows the total length least, or None."""
+def _best_elimination(Q: Presentation, budget: _Budget):
+    """Return the (generator, relator) whose elimination grows the total length least, or None.
+
+    ``budget`` ends the search early (with the best move found so far, or None).
+    """
     best, best_key = None, None
     rels = Q.relators
     for k, r in enumerate(rels):
+        if budget.spend(1 + len(r)):
+            return best
         counts: dict[int, int] = {}
         for x in r:
             counts[abs(x)] = counts.get(abs(x), 0) + 1
@@ -200,8 +271,14 @@ def _best_elimination(Q: Presentation):
 
 
 def _substitute(w: Word, g: int, value: Word) -> Word:
-    out = Word()
-    inv = value.inverse()
+    """Return ``w`` with ``g`` replaced by ``value`` (linear time: one free reduction)."""
+    out: list[int] = []
+    ins, inv = value.letters, value.inverse().letters
     for x in w:
-        out = out * (value if x == g else inv if x == -g else Word._from_reduced((x,)))
-    return out
+        if x == g:
+            out.extend(ins)
+        elif x == -g:
+            out.extend(inv)
+        else:
+            out.append(x)
+    return Word(out)
