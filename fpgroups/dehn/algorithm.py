@@ -553,7 +553,7 @@ class _HashMatcher:
         self.levels = [(k, pow(_BASE, k, _MOD), tables[k]) for k in sorted(tables, reverse=True)]
 
     def _hit(self, letters, end: int, prefix: list[int], longest: int | None = None
-             ) -> tuple | None:
+             ) -> tuple[int, int, int] | None:
         """Return the match ending just before ``end`` (a verified table entry), or None.
 
         Matches longer than ``longest`` (when given) are ignored.

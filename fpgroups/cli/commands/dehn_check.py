@@ -23,7 +23,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("--max-seconds", type=float, default=5.0,
                         help="time budget of the counterexample search (default 5)")
     parser.add_argument("--hypothesis", default=None,
-                        help="a named hypothesis you certify that makes Dehn complete")
+                        help="a named hypothesis to record (it is assumed, never proven: the "
+                             "verdict stays complete=None unless a counterexample is found)")
 
 
 def run(args) -> int:
