@@ -19,7 +19,7 @@ Examples
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 
 from ._parsing import (MAX_WORD_LENGTH, is_valid_name, parse_presentation_text, parse_relator_text,
                        parse_word_text)
@@ -32,6 +32,24 @@ MAX_GENERATORS = 10**6
 __all__ = ["Presentation", "WordInput"]
 
 WordInput = Word | str | Iterable[int]
+
+
+def _sequence(value, argument: str, items: str, refused: tuple[type, ...]) -> tuple:
+    """Return ``value`` as a tuple, refusing what is not an ordered sequence of ``items``.
+
+    ``None``, numbers, bytes and dicts (whose iteration would silently give integers or
+    keys) raise :class:`InvalidPresentationError` naming ``argument``.
+    """
+    if isinstance(value, refused) or value is None:
+        raise InvalidPresentationError(
+            f"{argument} must be a sequence of {items}, not {type(value).__name__} "
+            f"{value!r:.60}")
+    try:
+        return tuple(value)
+    except TypeError:
+        raise InvalidPresentationError(
+            f"{argument} must be a sequence of {items}, not {type(value).__name__} "
+            f"{value!r:.60}") from None
 
 
 class Presentation:
@@ -49,7 +67,9 @@ class Presentation:
     Raises
     ------
     InvalidPresentationError
-        Duplicate or malformed generator names, or a relator letter out of range.
+        Duplicate or malformed generator names, a relator letter out of range, an argument
+        that is not a sequence (None, a number, bytes, a dict; a set of generators, whose
+        order would change from run to run), or a name that is not a string.
     ParseError
         A relator given as text does not parse.
 
@@ -75,7 +95,17 @@ class Presentation:
             raise InvalidPresentationError(
                 f"generators must be a sequence of names, not the string {generators!r} "
                 "(use Presentation.parse for text like '<a, b | ...>')")
-        gens = tuple(generators)
+        gens = _sequence(generators, "generators", "names",
+                         (bytes, bytearray, memoryview, dict, set, frozenset))
+        if isinstance(relators, str):
+            raise InvalidPresentationError(
+                f"relators must be a sequence of relators, not the string {relators!r} "
+                "(wrap one relator in a list: [\"a^2\"])")
+        rels_in = _sequence(relators, "relators", "relators",
+                            (bytes, bytearray, memoryview, dict))
+        if name is not None and not isinstance(name, str):
+            raise InvalidPresentationError(
+                f"name must be a string or None, not {type(name).__name__} {name!r}")
         for i, g in enumerate(gens):
             if not is_valid_name(g):
                 raise InvalidPresentationError(
@@ -85,7 +115,7 @@ class Presentation:
             dup = next(g for g in gens if gens.count(g) > 1)
             raise InvalidPresentationError(f"generator {dup!r} is listed twice")
         rels = []
-        for k, r in enumerate(relators):
+        for k, r in enumerate(rels_in):
             if isinstance(r, str):
                 rels.append(parse_relator_text(r, gens))
                 continue
@@ -351,9 +381,9 @@ class Presentation:
     @classmethod
     def from_dict(cls, data: dict) -> Presentation:
         """Inverse of :meth:`to_dict` (also reads the entries of ``tests/data/groups.json``)."""
-        try:
-            gens, rels = data["generators"], data.get("relators", [])
-        except (KeyError, TypeError):
+        if not isinstance(data, Mapping) or "generators" not in data:
             raise InvalidPresentationError(
-                "a presentation dict needs 'generators' (and optionally 'relators')") from None
-        return cls(gens, list(rels), name=data.get("name") or data.get("id"))
+                "a presentation dict needs 'generators' (and optionally 'relators'), got "
+                f"{type(data).__name__} {data!r:.60}")
+        return cls(data["generators"], data.get("relators", ()),
+                   name=data.get("name") or data.get("id"))

@@ -91,6 +91,10 @@ def _to_tuple(letters: WordLike) -> tuple:
         raise InvalidWordError(
             f"Word() takes integer letters, not the string {letters!r}; "
             "use Presentation.word(text) to parse names")
+    if isinstance(letters, (bytes, bytearray, memoryview)):  # bytes would be letters 97, ...
+        raise InvalidWordError(
+            f"Word() takes integer letters, not {type(letters).__name__} {bytes(letters)[:40]!r}",
+            letters)
     if isinstance(letters, (dict, set, frozenset)):  # unordered: not a sequence of letters
         raise InvalidWordError(
             f"Word() takes a sequence of integer letters, not a {type(letters).__name__}",
