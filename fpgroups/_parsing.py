@@ -33,12 +33,12 @@ from .errors import NestingTooDeepError, ParseError, UnknownGeneratorError, Word
 from .words import MAX_WORD_LENGTH, Word
 
 __all__ = ["parse_presentation_text", "parse_word_text", "NAME_PATTERN", "is_valid_name",
-           "MAX_WORD_LENGTH", "MAX_NESTING"]
+           "MAX_WORD_LENGTH", "MAX_NESTING", "MAX_EXPONENT_DIGITS"]
 
 NAME_PATTERN = r"[A-Za-z_][A-Za-z0-9_]*[+-]?"
 _NAME_RE = re.compile(NAME_PATTERN + r"\Z")
 _TOKEN_RE = re.compile(
-    r"\s*(?:(?P<name>[A-Za-z_][A-Za-z0-9_]*)|(?P<int>\d+)|(?P<op>[<>|,=*^()\[\]+\-]))")
+    r"\s*(?:(?P<name>[A-Za-z_][A-Za-z0-9_]*)|(?P<int>[0-9]+)|(?P<op>[<>|,=*^()\[\]+\-]))")
 
 
 # The longest word a relator or word text may expand to (letters after free reduction) is
@@ -47,6 +47,11 @@ _TOKEN_RE = re.compile(
 
 #: The deepest nesting of brackets the parser reads (it recurses once per level).
 MAX_NESTING = 200
+
+#: The most digits an exponent may have. Python refuses to convert integers of more than
+#: 4300 digits (``sys.set_int_max_str_digits``), and no word with a longer exponent can be
+#: built unless it cancels, so longer exponents are refused with a ParseError.
+MAX_EXPONENT_DIGITS = 500
 
 
 class _Runs:
@@ -269,6 +274,14 @@ class _WordParser:
         self._bound(runs.length)
         return runs.expand()
 
+    def _integer(self, digits: str, pos: int) -> int:
+        """Return the value of an exponent's digits, refused past MAX_EXPONENT_DIGITS."""
+        if len(digits) > MAX_EXPONENT_DIGITS:
+            raise ParseError(f"an exponent has {len(digits)} digits, more than "
+                             f"{MAX_EXPONENT_DIGITS} (MAX_EXPONENT_DIGITS)", self.t.text, pos,
+                             digits[:20] + "...")
+        return int(digits)
+
     # -- names ---------------------------------------------------------------------
     def _take_name(self) -> tuple[str, int]:
         """Read a name token, absorbing a following +/- when the result is declared."""
@@ -334,11 +347,12 @@ class _WordParser:
                 kind2, val2, pos2 = self.t.next()
                 if kind2 != "int":
                     raise ParseError("expected an integer exponent", self.t.text, pos2, val2)
-                n = int(val2) * (-1 if val == "-" else 1)
+                n = self._integer(val2, pos2) * (-1 if val == "-" else 1)
                 base = base.power(n, lambda length, p=pos2: self._bound(length, p))
             elif kind == "int":
                 self.t.next()
-                base = base.power(int(val), lambda length, p=pos: self._bound(length, p))
+                n = self._integer(val, pos)
+                base = base.power(n, lambda length, p=pos: self._bound(length, p))
             elif kind == "name" or val in "([":
                 g = self.atom()
                 self._bound(base.length + 2 * g.length, pos)

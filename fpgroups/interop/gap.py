@@ -49,11 +49,25 @@ _NAME = r"[A-Za-z_][A-Za-z0-9_]*"
 _ASSIGN = re.compile(rf"^\s*(?P<name>{_NAME})\s*:=\s*(?P<expr>.*)$", re.S)
 _CALL = re.compile(rf"^\s*(?P<fn>{_NAME})\s*\((?P<args>.*)\)\s*$", re.S)
 _QUOTIENT = re.compile(rf"^\s*(?P<var>{_NAME})\s*/\s*(?P<rels>.+)$", re.S)
-_GEN_REF = re.compile(rf"(?P<var>{_NAME})\s*(?:\.\s*(?P<dot>\d+)|\[\s*(?P<idx>\d+)\s*\])")
+_GEN_REF = re.compile(rf"(?P<var>{_NAME})\s*(?:\.\s*(?P<dot>[0-9]+)|\[\s*(?P<idx>[0-9]+)\s*\])")
 _WORD_NAMES = re.compile(_NAME)
 #: statements that read or print but define nothing; skipped
 _HARMLESS = {"Size", "Print", "Display", "Order", "IsFinite", "StructureDescription",
              "AbelianInvariants", "Length", "View", "RelatorsOfFpGroup", "LoadPackage"}
+
+
+def _number(digits: str) -> int:
+    """Return the value of ASCII ``digits``, or ``MAX_GENERATORS + 1`` past any valid index.
+
+    Python refuses to convert more than 4300 digits, so a long index or count is compared
+    by its length first: it is out of range whatever its value.
+    """
+    return int(digits) if len(digits) <= 8 else MAX_GENERATORS + 1
+
+
+def _shown(digits: str) -> str:
+    """Return ``digits`` cut to 20 characters for a message (``...`` marks the cut)."""
+    return digits if len(digits) <= 20 else digits[:20] + "..."
 
 
 def _clean(text: str) -> str:
@@ -198,7 +212,8 @@ def from_gap(text: str) -> Presentation:
     def _translate(rel: str, var: str, gens: tuple[str, ...]) -> str:
         def ref(m: re.Match) -> str:
             owner = m.group("var")
-            i = int(m.group("dot") or m.group("idx"))
+            digits = m.group("dot") or m.group("idx")
+            i = _number(digits)
             if m.group("dot") is not None and owner in free:
                 names = free[owner]
             elif m.group("idx") is not None and owner in gen_lists:
@@ -206,7 +221,8 @@ def from_gap(text: str) -> Presentation:
             else:
                 return m.group(0)
             if not 1 <= i <= len(names):
-                raise fail(f"{owner} has {len(names)} generators, not {i}", 0, m.group(0))
+                raise fail(f"{owner} has {len(names)} generators, not {_shown(digits)}", 0,
+                           m.group(0))
             return f" {names[i - 1]} "
         rel = _GEN_REF.sub(ref, rel)
         rel = re.sub(rf"(?:One|Identity)\s*\(\s*{_NAME}\s*\)", " 1 ", rel)
@@ -243,7 +259,7 @@ def from_gap(text: str) -> Presentation:
         ref = _GEN_REF.fullmatch(expr)
         if ref and name:
             owner = ref.group("var")
-            i = int(ref.group("dot") or ref.group("idx"))
+            i = _number(ref.group("dot") or ref.group("idx"))
             names = free.get(owner) if ref.group("dot") is not None else \
                 free.get(gen_lists.get(owner, ""))
             if names is None or not 1 <= i <= len(names):
@@ -297,13 +313,14 @@ def _free_group_names(args: str, text: str, offset: int) -> tuple[str, ...]:
     parts = [t.strip() for _, t in _split(args, ",")]
     if len(parts) == 1 and parts[0].startswith("[") and parts[0].endswith("]"):
         parts = [t.strip() for _, t in _split(parts[0][1:-1], ",")]
-    if parts and parts[0].isdigit() and int(parts[0]) > MAX_GENERATORS:
-        raise ParseError(f"FreeGroup({parts[0]}) has more than {MAX_GENERATORS} generators "
-                         "(MAX_GENERATORS)", text, offset, parts[0])
-    if len(parts) == 1 and parts[0].isdigit():
-        return tuple(f"f{i + 1}" for i in range(int(parts[0])))
-    if len(parts) == 2 and parts[0].isdigit() and re.fullmatch(r'"[^"]*"', parts[1]):
-        return tuple(f"{parts[1][1:-1]}{i + 1}" for i in range(int(parts[0])))
+    count = _number(parts[0]) if parts and re.fullmatch(r"[0-9]+", parts[0]) else None
+    if count is not None and count > MAX_GENERATORS:
+        raise ParseError(f"FreeGroup({_shown(parts[0])}) has more than {MAX_GENERATORS} "
+                         "generators (MAX_GENERATORS)", text, offset, _shown(parts[0]))
+    if len(parts) == 1 and count is not None:
+        return tuple(f"f{i + 1}" for i in range(count))
+    if len(parts) == 2 and count is not None and re.fullmatch(r'"[^"]*"', parts[1]):
+        return tuple(f"{parts[1][1:-1]}{i + 1}" for i in range(count))
     if all(re.fullmatch(r'"[^"]*"', p) for p in parts):
         return tuple(p[1:-1] for p in parts)
     raise ParseError("FreeGroup arguments must be a count, quoted names, or a list of them",
