@@ -67,7 +67,8 @@ def from_snappy(group: str | Any, name: str | None = None) -> Presentation:
         gens, rels = _sections(group)
     elif callable(getattr(group, "generators", None)) and \
             callable(getattr(group, "relators", None)):
-        gens, rels = [str(g) for g in group.generators()], [str(r) for r in group.relators()]
+        gens, rels = _strings(group.generators(), "generators"), \
+            _strings(group.relators(), "relators")
     else:
         raise ParseError(f"from_snappy needs SnapPy's printed fundamental group or a "
                          f"FundamentalGroup, got {type(group).__name__}", "", 0, "")
@@ -129,6 +130,19 @@ def _sections(text: str) -> tuple[list[str], list[str]]:
     tail = [lines[r][len("relators:"):]] + lines[r + 1:]
     rels = [t for ln in tail for t in ln.replace(",", " ").split()]
     return gens, rels
+
+
+def _strings(items: Any, what: str) -> list[str]:
+    """Return the names or words a FundamentalGroup-like object gave, each as a string."""
+    if isinstance(items, (str, bytes)) or not hasattr(items, "__iter__"):
+        raise ParseError(f"the group's {what}() must give a list of strings, got "
+                         f"{type(items).__name__} {items!r:.60}", "", 0, "")
+    out = list(items)
+    for x in out:
+        if not isinstance(x, str):
+            raise ParseError(f"the group's {what}() must give strings, got "
+                             f"{type(x).__name__} {x!r:.60}", "", 0, "")
+    return out
 
 
 def _letters(word: str, gens) -> Word:

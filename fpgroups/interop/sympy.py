@@ -37,15 +37,34 @@ def to_sympy(P: Presentation):
 
 
 def from_sympy(group) -> Presentation:
-    """From a sympy ``FpGroup`` or ``FreeGroup``; generator names are the symbol names."""
-    free = getattr(group, "free_group", None)
-    if free is None and hasattr(group, "symbols"):
+    """From a sympy ``FpGroup`` or ``FreeGroup``; generator names are the symbol names.
+
+    Raises
+    ------
+    InvalidPresentationError
+        ``group`` is not a sympy ``FpGroup`` or ``FreeGroup`` (the message names its type),
+        or a symbol name is not a valid generator name.
+
+    Examples
+    --------
+    >>> from sympy.combinatorics.free_groups import free_group
+    >>> from sympy.combinatorics.fp_groups import FpGroup
+    >>> F, a, b = free_group("a b")
+    >>> print(from_sympy(FpGroup(F, [a**2, b**3])))
+    <a, b | a^2, b^3>
+    """
+    try:
+        from sympy.combinatorics.fp_groups import FpGroup
+        from sympy.combinatorics.free_groups import FreeGroup
+    except ImportError:                  # without sympy nothing can be a sympy group
+        FpGroup = FreeGroup = ()         # noqa: N806
+    if isinstance(group, FpGroup):
+        free, relators = group.free_group, list(group.relators)
+    elif isinstance(group, FreeGroup):
         free, relators = group, []
-    elif free is not None:
-        relators = list(group.relators)
     else:
         raise InvalidPresentationError(
-            f"expected a sympy FpGroup or FreeGroup, got {type(group).__name__}")
+            f"expected a sympy FpGroup or FreeGroup, got {type(group).__name__} {group!r:.60}")
     names = [str(s) for s in free.symbols]
     index = {s: i + 1 for i, s in enumerate(free.symbols)}
     words = []
