@@ -247,8 +247,9 @@ class _Tokens:
 
 class _WordParser:
     def __init__(self, tokens: _Tokens, generators: Sequence[str],
-                 max_word_length: int = MAX_WORD_LENGTH):
+                 max_word_length: int = MAX_WORD_LENGTH, dry: bool = False):
         self.t = tokens
+        self.dry = dry              # check syntax and names only: every value is empty
         self.generators = tuple(generators)
         self.index = {g: i + 1 for i, g in enumerate(self.generators)}
         self.max_word_length = max_word_length
@@ -295,7 +296,7 @@ class _WordParser:
 
     def _name_letters(self, name: str, pos: int) -> _Runs:
         if name in self.index:
-            return _Runs([self.index[name]], [1], 1)
+            return _Runs() if self.dry else _Runs([self.index[name]], [1], 1)
         letters = []
         for ch in name:
             if ch in self.index:
@@ -304,7 +305,7 @@ class _WordParser:
                 letters.append(-self.index[ch.lower()])
             else:
                 raise UnknownGeneratorError(name, self.generators, self.t.text, pos)
-        return _Runs.of(letters)
+        return _Runs() if self.dry else _Runs.of(letters)
 
     # -- grammar -------------------------------------------------------------------
     def relation(self) -> _Runs:
@@ -406,6 +407,18 @@ class _WordParser:
         return acc
 
 
+def _two_passes(tokens: _Tokens, generators: Sequence[str], max_word_length: int, read):
+    """Return ``read(parser)`` after a dry run of it that checks syntax and names only.
+
+    The dry run builds no letters, so a syntax error or an unknown name is reported in time
+    linear in the text even after a subterm that would expand to millions of letters.
+    """
+    start = tokens.i
+    read(_WordParser(tokens, generators, max_word_length, dry=True))
+    tokens.i = start
+    return read(_WordParser(tokens, generators, max_word_length))
+
+
 def parse_word_text(text: str, generators: Sequence[str],
                     max_word_length: int = MAX_WORD_LENGTH) -> Word:
     """Parse a word (no '=') over the named generators.
@@ -419,12 +432,14 @@ def parse_word_text(text: str, generators: Sequence[str],
     >>> parse_word_text("a^2 (a b)^-1 [a, b]", ["a", "b"])
     Word([1, 1, -2, -1, -1, -2, 1, 2])
     """
+    def read(parser: _WordParser) -> tuple[int, ...]:
+        value = parser.product()
+        if tokens.peek()[0] != "end":
+            raise tokens.error("unexpected token in a word")
+        return parser.letters(value)
+
     tokens = _Tokens(text)
-    parser = _WordParser(tokens, generators, max_word_length)
-    value = parser.product()
-    if tokens.peek()[0] != "end":
-        raise tokens.error("unexpected token in a word")
-    return Word._from_reduced(parser.letters(value))
+    return Word._from_reduced(_two_passes(tokens, generators, max_word_length, read))
 
 
 def parse_relator_text(text: str, generators: Sequence[str],
@@ -436,12 +451,14 @@ def parse_relator_text(text: str, generators: Sequence[str],
     >>> parse_relator_text("x y x = y x y", ["x", "y"])
     Word([1, 2, 1, -2, -1, -2])
     """
+    def read(parser: _WordParser) -> tuple[int, ...]:
+        value = parser.relation()
+        if tokens.peek()[0] != "end":
+            raise tokens.error("unexpected token in a relator")
+        return parser.letters(value)
+
     tokens = _Tokens(text)
-    parser = _WordParser(tokens, generators, max_word_length)
-    value = parser.relation()
-    if tokens.peek()[0] != "end":
-        raise tokens.error("unexpected token in a relator")
-    return Word._from_reduced(parser.letters(value))
+    return Word._from_reduced(_two_passes(tokens, generators, max_word_length, read))
 
 
 def parse_presentation_text(text: str, max_word_length: int = MAX_WORD_LENGTH
@@ -477,10 +494,8 @@ def parse_presentation_text(text: str, max_word_length: int = MAX_WORD_LENGTH
         kind, val, pos = tokens.peek()
         if kind != "name":
             raise ParseError("expected a generator name after ','", text, pos, val)
-    relators: list[tuple[int, ...]] = []
-    if val == "|":
-        tokens.next()
-        parser = _WordParser(tokens, names, max_word_length)
+    def read(parser: _WordParser) -> list[tuple[int, ...]]:
+        relators: list[tuple[int, ...]] = []
         if tokens.peek()[1] != ">":
             while True:
                 start = tokens.peek()
@@ -491,9 +506,19 @@ def parse_presentation_text(text: str, max_word_length: int = MAX_WORD_LENGTH
                     tokens.next()
                     continue
                 break
+        tokens.expect(">", "'>' closing the presentation")
+        if tokens.peek()[0] != "end":
+            raise tokens.error("unexpected text after '>'")
+        return relators
+
+    relators: list[tuple[int, ...]] = []
+    if val == "|":
+        tokens.next()
+        relators = _two_passes(tokens, names, max_word_length, read)
     elif val not in (">",):
         raise ParseError("expected ',', '|' or '>' after a generator", text, pos, val)
-    tokens.expect(">", "'>' closing the presentation")
-    if tokens.peek()[0] != "end":
-        raise tokens.error("unexpected text after '>'")
+    else:
+        tokens.expect(">", "'>' closing the presentation")
+        if tokens.peek()[0] != "end":
+            raise tokens.error("unexpected text after '>'")
     return tuple(names), tuple(relators)

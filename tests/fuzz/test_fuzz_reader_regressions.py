@@ -117,3 +117,34 @@ def test_valid_inputs_still_read():
         == (Word(),)
     assert from_gap('F := FreeGroup(3, "x");; G := F / [ F.3^2 ];;') == \
         Presentation.parse("<x1, x2, x3 | x3^2>")
+
+
+def test_snappy_round_trip_keeps_a_trivial_relator():
+    """to_snappy wrote a blank line for a trivial relator, which from_snappy then dropped."""
+    P = Presentation([], [[]])
+    assert from_snappy(fg.interop.to_snappy(P)) == P
+    Q = Presentation(["a"], [[1, 1], []])
+    assert from_snappy(fg.interop.to_snappy(Q)) == Q
+
+
+@pytest.mark.parametrize("tail, error", [(" ]", fg.ParseError), (" c", fg.UnknownGeneratorError)])
+def test_syntax_error_is_found_before_any_expansion(monkeypatch, tail, error):
+    """A syntax error or unknown name after a subterm of 4 million letters is reported
+    without building it (found by the fuzzer: 2-3 s of CPU before the ParseError)."""
+    from fpgroups import _parsing
+
+    longest = [0]
+    real_extend = _parsing._Runs.extend
+
+    def spy(self, other):
+        out = real_extend(self, other)
+        longest[0] = max(longest[0], out.length)
+        return out
+
+    monkeypatch.setattr(_parsing._Runs, "extend", spy)
+    text = "[" * 21 + "a b, b]" + ", b]" * 20 + tail
+    with pytest.raises(error):
+        Presentation.free(2).word(text)
+    with pytest.raises(error):
+        Presentation.parse("<a, b | a^2, " + text + ">")
+    assert longest[0] <= 2
