@@ -95,7 +95,7 @@ def to_snappy(P: Presentation) -> str:
             raise ParseError("SnapPy's format needs one-letter lower-case generators",
                              ", ".join(P.generators), ", ".join(P.generators).find(g), g)
     rels = ["".join(P.generators[x - 1] if x > 0 else P.generators[-x - 1].upper()
-                    for x in r) for r in P.relators]
+                    for x in r) or "1" for r in P.relators]   # "1": a trivial relator
     return "Generators:\n   " + ",".join(P.generators) + "\nRelators:\n" + \
         "".join(f"   {r}\n" for r in rels)
 
