@@ -13,12 +13,13 @@ most 1 s CPU and 200 MB per example). The ``ci`` profile is derandomized (a fixe
 from __future__ import annotations
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import Phase, given, settings
 from hypothesis import strategies as st
 
 import fpgroups as fg
 from _fuzzkit import guarded
 from fpgroups import Presentation, Word
+from fpgroups._parsing import parse_word_text
 from fpgroups.cli import load_presentation
 from fpgroups.interop import from_gap, from_snappy, from_sympy, to_snappy
 
@@ -27,7 +28,9 @@ SCALE = 2
 
 
 def _examples(k: float = 1.0):
-    return settings(max_examples=int(settings.default.max_examples * SCALE * k))
+    # no explain phase: it traces every line, which would make the time cap meaningless
+    return settings(max_examples=int(settings.default.max_examples * SCALE * k),
+                    phases=[p for p in Phase if p is not Phase.explain])
 
 
 # -- grammar: names, exponents, words ------------------------------------------------------
@@ -161,6 +164,13 @@ odd_letters = st.lists(st.one_of(st.integers(-6, 6), st.integers(), st.booleans(
 @given(st.one_of(words_text, deep(), mutated(words_text), raw_text, odd_letters, odd_objects,
                  st.binary(max_size=20)))
 def test_fuzz_word(w):
+    if isinstance(w, str):
+        # the same text under a 10^6-letter limit first: what expands past it costs up to
+        # 400 MB under the default 10^7 limit (test_expansion_memory_is_bounded, xfail)
+        small = guarded("parse_word_text(max_word_length=10^6)", parse_word_text, w,
+                        _P.generators, max_word_length=10**6, )
+        if small is None:
+            return
     word = guarded("Presentation.word", _P.word, w)
     if word is not None:
         assert word.max_generator() <= _P.n_generators
@@ -371,3 +381,12 @@ def test_fuzz_cli_load_presentation(text):
 def test_cli_load_presentation_non_text_is_typed(thing):
     with pytest.raises(fg.FPGroupsError):
         load_presentation(thing)
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "issue 13 item 11 (found by the fuzzer): a 100-character word whose intermediate value "
+    "has 8.4 million letters (under the default max_word_length of 10^7) takes 416 MB and "
+    "1.8 s even though the result is empty; the parser's runs are lists of Python ints"))
+def test_expansion_memory_is_bounded():
+    text = "(" * 23 + "A B" + ")^2" * 22 + ")^0"
+    assert guarded("Presentation.word", _P.word, text) == Word()
