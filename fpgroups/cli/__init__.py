@@ -20,7 +20,7 @@ from collections.abc import Callable
 from typing import Any
 
 from .. import examples
-from ..errors import FPGroupsError, UnreadableInputError
+from ..errors import FPGroupsError, InvalidArgumentError, UnreadableInputError
 from ..interop.snappy import from_snappy
 from ..presentation import Presentation
 from . import commands
@@ -92,6 +92,9 @@ def load_presentation(text: str):
     UnknownExampleError
         An unknown catalogue name.
     """
+    if not isinstance(text, str):
+        raise InvalidArgumentError(f"a presentation argument must be text, got "
+                                   f"{type(text).__name__}")
     text = text.strip()
     if text.startswith("@"):
         text = _read_text_file(text[1:]).strip()
@@ -109,6 +112,8 @@ def _read_text_file(path: str) -> str:
     try:
         with open(path, "rb") as fh:
             data = fh.read(MAX_FILE_BYTES + 1)
+    except ValueError:   # an embedded NUL byte in the path
+        raise UnreadableInputError(f"cannot read {path!r}: not a valid file name") from None
     except OSError as e:
         raise UnreadableInputError(f"cannot read {path!r}: {e.strerror or e}") from None
     if len(data) > MAX_FILE_BYTES:

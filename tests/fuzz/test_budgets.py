@@ -6,8 +6,8 @@ relators have 10^3..10^4 letters. Each call runs in a child process with an addr
 limit (:data:`MEMORY_LIMIT`) and a kill timeout, so a call that overruns by minutes or asks
 for gigabytes (the Dehn automaton's cubic table) fails its test instead of taking the shared
 machine with it; the wall time is measured in the child around the call alone (imports
-excluded). Cases that fail today are ``xfail(strict=True)``: when the fpgroups engineer's
-fix makes one pass, the strict mark fails and tells the lead to remove it.
+excluded). ``check_dehn`` and ``word_problem`` overran by minutes here before item 9 was
+fixed (killed after 20 s); all eight cases keep the budget now.
 """
 
 from __future__ import annotations
@@ -79,26 +79,15 @@ def _run(call: str, length: int) -> dict:
     return json.loads(done.stdout.strip().splitlines()[-1])
 
 
-def _xfail(reason: str):
-    return pytest.mark.xfail(strict=True, reason=f"issue 13 item 9: {reason}")
-
-
 CASES = [
     pytest.param("knuth_bendix", 1000, id="knuth_bendix-1e3"),
     pytest.param("knuth_bendix", 10000, id="knuth_bendix-1e4"),
     pytest.param("search_orderings", 1000, id="search_orderings-1e3"),
     pytest.param("search_orderings", 10000, id="search_orderings-1e4"),
-    pytest.param("check_dehn", 1000, id="check_dehn-1e3", marks=_xfail(
-        "check_dehn(max_seconds=0.5) on relators of 10^3 letters was still running when "
-        "killed after 20 s")),
-    pytest.param("check_dehn", 10000, id="check_dehn-1e4", marks=_xfail(
-        "check_dehn(max_seconds=0.5) on relators of 10^4 letters: killed after 20 s "
-        "(the issue reports a MemoryError at this length)")),
-    pytest.param("word_problem", 1000, id="word_problem-1e3", marks=_xfail(
-        "word_problem(budget=0.5) on relators of 10^3 letters: killed after 20 s "
-        "(simplification, recognition and the Dehn automaton run outside the budget)")),
-    pytest.param("word_problem", 10000, id="word_problem-1e4", marks=_xfail(
-        "word_problem(budget=0.5) on relators of 10^4 letters: killed after 20 s")),
+    pytest.param("check_dehn", 1000, id="check_dehn-1e3"),
+    pytest.param("check_dehn", 10000, id="check_dehn-1e4"),
+    pytest.param("word_problem", 1000, id="word_problem-1e3"),
+    pytest.param("word_problem", 10000, id="word_problem-1e4"),
 ]
 
 

@@ -374,16 +374,17 @@ def test_fuzz_cli_load_presentation(text):
     guarded("cli.load_presentation", load_presentation, text)
 
 
-@pytest.mark.xfail(strict=True, raises=(AttributeError, TypeError), reason=(
-    "issue 13 item 13/14: fpgroups.cli.load_presentation calls text.strip() on whatever it "
-    "is given (None, 5: AttributeError; bytes: TypeError); owned by the CLI engineer"))
-@pytest.mark.parametrize("thing", [None, 5, b"<a>"])
+@pytest.mark.parametrize("thing", [None, 5, b"<a>", "@a\x00b"])
 def test_cli_load_presentation_non_text_is_typed(thing):
+    # before: AttributeError (None, 5), TypeError (bytes), ValueError (a NUL in the path)
     with pytest.raises(fg.FPGroupsError):
         load_presentation(thing)
 
 
-@pytest.mark.xfail(strict=True, reason=(
+# not strict: the memory cap reads the process's peak RSS, so after an earlier, larger peak in
+# the same process this case can pass by accident (the defect stays until the parser's runs
+# are stored compactly)
+@pytest.mark.xfail(strict=False, reason=(
     "issue 13 item 11 (found by the fuzzer): a 100-character word whose intermediate value "
     "has 8.4 million letters (under the default max_word_length of 10^7) takes 416 MB and "
     "1.8 s even though the result is empty; the parser's runs are lists of Python ints"))
