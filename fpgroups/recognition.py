@@ -29,7 +29,8 @@ from dataclasses import dataclass, field
 from math import gcd
 
 from ._runner import OutOfBudget, Runner, deadline_after
-from .errors import BudgetExceededError, InvalidPresentationError, VerificationError
+from .errors import (BudgetExceededError, InvalidArgumentError, InvalidPresentationError,
+                     VerificationError)
 from .examples import free_abelian_group, surface_group, torus_knot_group
 from .homomorphism import Isomorphism
 from .invariants.abelian import abelian_invariants
@@ -164,6 +165,10 @@ class RecognitionSearch(Runner):
         if not isinstance(P, Presentation):
             raise InvalidPresentationError(f"recognize needs an fpgroups.Presentation, "
                                            f"got {type(P).__name__}")
+        for name, value, low in (("depth", depth, 0), ("beam", beam, 1),
+                                 ("max_nodes", max_nodes, 1)):
+            if isinstance(value, bool) or not isinstance(value, int) or value < low:
+                raise InvalidArgumentError(f"{name} must be an integer >= {low}, got {value!r}")
         self.P = P
         self.depth = depth
         self.beam = beam

@@ -116,6 +116,11 @@ def alexander_polynomial(P: Presentation, meridians: Sequence[int] | None = None
     if meridians is not None and len(meridians) != P.n_generators:
         raise InvalidPresentationError(
             f"{len(meridians)} meridian labels given for {P.n_generators} generators")
+    if meridians is not None:
+        for k, label in enumerate(meridians):
+            if isinstance(label, bool) or not isinstance(label, int) or label < 0:
+                raise InvalidArgumentError(f"meridian label {k + 1} must be a component number "
+                                           f">= 0, got {label!r}")
     deadline = deadline_after(max_seconds)
     if meridians is None and not multivariable:
         # the free rank of H1 first: a group that is not a knot group is refused at once

@@ -173,6 +173,9 @@ def search_orderings(P: Presentation, budget: float = 2.0, *, processes: int = 1
     """
     if not isinstance(P, Presentation):
         raise InvalidArgumentError(f"search_orderings needs a Presentation, got {type(P).__name__}")
+    if isinstance(budget, bool) or not isinstance(budget, (int, float)) or \
+            not 0 < budget < float("inf"):
+        raise InvalidArgumentError(f"budget must be a positive number of seconds, got {budget!r}")
     check_on_budget(on_budget)
     cands = iter(orderings) if orderings is not None else candidate_orderings(P)
     found = search_jobs(((P, o) for o in cands), budget, processes=processes,

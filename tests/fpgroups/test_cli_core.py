@@ -6,6 +6,8 @@ import json
 import subprocess
 import sys
 
+import pytest
+
 import fpgroups as fg
 from fpgroups.cli import main
 
@@ -44,3 +46,15 @@ def test_bad_input_one_line_exit_2(capsys):
 def test_no_command_prints_help(capsys):
     assert main([]) == 2
     assert "usage" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("argv, match", [
+    (["kb", "robots3", "--budget", "nan"], "budget"),
+    (["kb", "robots3", "--budget", "-1"], "budget"),
+    (["identify", "robots3", "--depth", "-1"], "depth"),
+    (["invariants", "trefoil", "--meridians", "0,-1"], "meridians"),
+])
+def test_bad_numbers_on_the_command_line_exit_2_naming_the_argument(argv, match, capsys):
+    # issue 13 item 13: these were silently accepted (exit 0)
+    assert main(argv) == 2
+    assert match in capsys.readouterr().err

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ...errors import FPGroupsError
+from ...errors import FPGroupsError, InvalidArgumentError
 from ...invariants.abelian import abelian_invariants
 from ...invariants.alexander import alexander_polynomial
 from ...invariants.quotients import count_homomorphisms
@@ -31,7 +31,7 @@ def run(args) -> int:
 
     P = load_presentation(args.presentation)
     ab = abelian_invariants(P)
-    meridians = [int(x) for x in args.meridians.split(",")] if args.meridians else None
+    meridians = _meridians(args.meridians) if args.meridians else None
     try:
         alex = str(alexander_polynomial(P, meridians=meridians))
     except FPGroupsError as e:
@@ -47,3 +47,12 @@ def run(args) -> int:
             "homomorphisms": {g: asdict(c) for g, c in counts.items()}}
     emit(args, data, "\n".join(lines))
     return 0
+
+
+def _meridians(text: str) -> list[int]:
+    """Read ``--meridians 0,1,0``: a component number >= 0 for each generator."""
+    labels = [x.strip() for x in text.split(",")]
+    if not all(x.isdigit() and x.isascii() for x in labels):
+        raise InvalidArgumentError(f"--meridians must list component numbers >= 0 (one per "
+                                   f"generator, e.g. 0,1,0), got {text!r}")
+    return [int(x) for x in labels]
