@@ -181,8 +181,10 @@ def clear_cache() -> None:
 
 #: Knuth-Bendix steps per second of ``budget`` that the front door's ordering search may
 #: take (a work bound, so the answer does not depend on the machine's load; a machine slower
-#: than this rate is stopped by the wall-clock deadline instead).
-KB_STEPS_PER_SECOND = 350_000
+#: than this rate is stopped by the wall-clock deadline instead). This machine does about
+#: 1.3 million a second; at 350,000 the robots' groups P4 and CoordinationSpace(4) and the
+#: genus-2 scene lost their confluent systems at the default budget of 2 s.
+KB_STEPS_PER_SECOND = 700_000
 
 #: Tietze simplification steps (candidate moves examined) per second of the simplification's
 #: share; the wall-clock cap is three times that share, so on any machine up to three times
