@@ -14,7 +14,7 @@ from topo.coordination.braids import (braid_images, braid_of_word, generator_loo
                                       motion_braid, pure_braid_isomorphism)
 from topo.coordination.relators import (PAPER_N3_TABLE, derived_relators,
                                         paper_n3_presentation, paper_relators)
-from topo.errors import GeometryError, RobotCollisionError
+from topo.errors import GeometryError, InvalidObstacleError, RobotCollisionError
 
 S3, S4, S5 = CoordinationSpace(3), CoordinationSpace(4), CoordinationSpace(5)
 
@@ -256,3 +256,17 @@ def test_isomorphism_to_artins_pure_braid_group_verifies(space):
     for k, name in enumerate(space.generator_names):
         b = braid_of_word(chi, P.generators, iso.forward.images[k])
         assert braid_is_trivial(im[name] + [-x for x in b[::-1]], n)
+
+
+def test_too_many_robots_are_refused_before_anything_is_built():
+    # issue 13 item 10: CoordinationSpace(30) ran out of memory (2^29 pieces and more)
+    import time
+
+    from topo.coordination.space import MAX_PIECES
+    t = time.perf_counter()
+    with pytest.raises(InvalidObstacleError, match="surface pieces"):
+        CoordinationSpace(30)
+    assert time.perf_counter() - t < 0.1 and MAX_PIECES >= 1013
+    assert len(CoordinationSpace(10).generator_names) == 1013
+    with pytest.raises(InvalidObstacleError):
+        CoordinationSpace(True)

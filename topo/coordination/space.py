@@ -60,6 +60,11 @@ from .relators import derived_presentation
 __all__ = ["CoordinationSpace", "piece_name"]
 
 
+#: The most surface pieces (generators) a coordination space is built with: there are
+#: ``sum_{m<p} 2^(p-m-1)`` of them: 1,013 for N = 10, over 10^9 for N = 30.
+MAX_PIECES = 100_000
+
+
 def _crossing_time_key(d0: np.ndarray, d1: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Return a sort key ``(bucket, value)`` for crossing times ``t* = d0 / (d0 - d1)``.
 
@@ -125,9 +130,16 @@ class CoordinationSpace(SpaceBase):
     __slots__ = ("_n", "_pieces", "_names", "_index", "_pair_base", "_cache")
 
     def __init__(self, n_robots: int):
-        if not isinstance(n_robots, (int, np.integer)) or n_robots < 2:
+        if isinstance(n_robots, bool) or not isinstance(n_robots, (int, np.integer)) \
+                or n_robots < 2:
             raise InvalidObstacleError(f"n_robots must be an integer >= 2, got {n_robots!r}")
         n = int(n_robots)
+        # sum over m < p of 2^(p-m-1) pieces: exponential in N, so counted before any is built
+        count = sum((n - d) << (d - 1) for d in range(1, n))
+        if count > MAX_PIECES:
+            raise InvalidObstacleError(
+                f"n_robots={n} gives {count} surface pieces (generators), over the limit of "
+                f"{MAX_PIECES} (topo.coordination.space.MAX_PIECES)")
         pieces, base = [], {}
         for m, p in combinations(range(1, n + 1), 2):
             base[(m, p)] = len(pieces)
