@@ -100,8 +100,7 @@ def test_from_gap_none_is_typed():
 
 
 def test_sympy_round_trip_still_reads_real_groups():
-    """The stricter type check keeps reading sympy's own groups."""
-    pytest.importorskip("sympy")
+    """The stricter type check keeps reading sympy's own groups (sympy is a base dependency)."""
     P = Presentation.parse("<a, b | a^2, b^3, (a b)^2>")
     assert from_sympy(P.to_sympy()) == P
     F = Presentation.free(2).to_sympy()

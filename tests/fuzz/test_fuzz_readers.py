@@ -352,13 +352,11 @@ class _Relators:
                  st.lists(st.lists(st.integers(-2, 2).filter(bool), max_size=8),
                           max_size=3).map(_Relators)))
 def test_fuzz_from_sympy(thing):
-    sympy = pytest.importorskip("sympy")
     if isinstance(thing, _Relators):         # a real sympy group built from letter lists
         P = Presentation(["a", "b"], thing.relators)
         thing = P.to_sympy()
         assert guarded("from_sympy", from_sympy, thing) == P
         return
-    assert sympy is not None
     guarded("from_sympy", from_sympy, thing)
 
 

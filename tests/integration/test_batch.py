@@ -233,7 +233,8 @@ def _exit_on_die(x):
 
 
 def test_a_dead_dask_worker_names_its_item(tmp_path):
-    distributed = pytest.importorskip("distributed")
+    distributed = pytest.importorskip("distributed",
+                                      reason="needs the batch extra (dask.distributed)")
     import dask
     with dask.config.set({"distributed.scheduler.allowed-failures": 0}), \
             distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True,

@@ -138,8 +138,8 @@ def test_readme_commands_are_the_ones_ci_runs():
 
 
 def test_progress_bar_shows_on_a_terminal_only():
-    pty = pytest.importorskip("pty")
     import fcntl
+    import pty
     import struct
     import termios
     master, slave = pty.openpty()

@@ -66,7 +66,6 @@ def test_bad_at_files_give_one_line(bad_files, name, needle):
     assert str(bad_files / name) in one_line_error(p, needle)
 
 
-@pytest.mark.skipif(not os.path.exists("/dev/zero"), reason="needs /dev/zero")
 def test_an_endless_device_is_read_no_further_than_the_cap():
     t0 = time.monotonic()
     p = run("fpgroups", "invariants", "@/dev/zero", timeout=60)
@@ -92,7 +91,7 @@ def test_the_loader_raises_typed_errors(bad_files):
 ])
 def test_plot_files_that_cannot_be_written_are_refused_before_the_search(tmp_path, plot,
                                                                          needle):
-    pytest.importorskip("matplotlib")
+    pytest.importorskip("matplotlib", reason="figures need the plot extra (matplotlib)")
     p = run("planning", "demo", "planar", "--k", "1", "--plot", plot.format(tmp=tmp_path))
     assert p.stdout == ""                    # refused before the search, not after it
     one_line_error(p, needle)
@@ -110,7 +109,7 @@ def test_plot_files_that_cannot_be_written_are_refused_before_the_search(tmp_pat
     (["--dask-workers", "-2"], "must be a positive integer, got -2"),
 ])
 def test_bad_dask_options_give_one_line(module, command, where, needle):
-    pytest.importorskip("distributed")
+    pytest.importorskip("distributed", reason="needs the batch extra (dask.distributed)")
     where = [w.format(port=_closed_port()) for w in where]
     t0 = time.monotonic()
     p = run(module, *command, *where, timeout=60)
@@ -119,7 +118,7 @@ def test_bad_dask_options_give_one_line(module, command, where, needle):
 
 
 def test_open_executor_errors_are_typed():
-    pytest.importorskip("distributed")
+    pytest.importorskip("distributed", reason="needs the batch extra (dask.distributed)")
     import fpgroups as fg
     from fpgroups.batch import open_executor
     with pytest.raises(fg.UnreachableSchedulerError) as info, \
@@ -134,7 +133,12 @@ def test_open_executor_errors_are_typed():
 
 # -- Ctrl-C ---------------------------------------------------------------------------
 def _group(pgid: int) -> list[int]:
-    """Live (non-zombie) processes of process group ``pgid``, from /proc (no psutil)."""
+    """Live (non-zombie) processes of process group ``pgid``: /proc, else POSIX ``ps``."""
+    if not os.path.isdir("/proc"):
+        rows = subprocess.run(["ps", "-A", "-o", "pid=,pgid=,stat="], capture_output=True,
+                              text=True, check=True).stdout.split("\n")
+        return [int(r.split()[0]) for r in rows
+                if r.split() and int(r.split()[1]) == pgid and r.split()[2][0] not in "ZX"]
     out = []
     for d in os.listdir("/proc"):
         if not d.isdigit():
@@ -149,7 +153,6 @@ def _group(pgid: int) -> list[int]:
     return out
 
 
-@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
 def test_ctrl_c_during_a_parallel_sweep_leaves_one_line_and_no_process():
     """SIGINT to the whole process group, as a terminal's Ctrl-C sends it.
 
