@@ -24,7 +24,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from .errors import VerificationError
-from .words import Word
+from .words import Word, prefix_function
 
 if TYPE_CHECKING:
     from .presentation import Presentation
@@ -194,14 +194,7 @@ def _rotation(d: tuple, c: tuple) -> int | None:
         return None
     if n == 0:
         return 0
-    fail = [0] * n
-    k = 0
-    for i in range(1, n):
-        while k and c[i] != c[k]:
-            k = fail[k - 1]
-        if c[i] == c[k]:
-            k += 1
-        fail[i] = k
+    fail = prefix_function(c)
     k = 0
     for i in range(2 * n - 1):
         x = d[i % n]

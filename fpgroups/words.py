@@ -32,7 +32,7 @@ from .errors import InvalidWordError, WordTooLongError
 #: The longest word built by ``**`` or parsed from text (letters after free reduction).
 MAX_WORD_LENGTH = 10**7
 
-__all__ = ["Word", "free_reduce", "WordLike", "letter_runs"]
+__all__ = ["Word", "free_reduce", "WordLike", "letter_runs", "prefix_function"]
 
 WordLike = Union["Word", Iterable[int]]
 
@@ -550,3 +550,26 @@ def letter_runs(letters: Sequence[int]) -> list[tuple[int, int]]:
     [(1, 2), (-2, 3), (1, 1)]
     """
     return [(x, sum(1 for _ in group)) for x, group in groupby(letters)]
+
+
+def prefix_function(t: Sequence[int]) -> list[int]:
+    """Return Knuth-Morris-Pratt's failure function of ``t`` (linear time).
+
+    Entry ``i`` is the length of the longest proper prefix of ``t[:i + 1]`` that is also a
+    suffix of it. The one implementation behind the least period of a relator (Dehn's
+    hash matcher) and the rotation that turns one word into another (the proof calculus).
+
+    Examples
+    --------
+    >>> prefix_function((1, 2, 1, 2, 1))
+    [0, 0, 1, 2, 3]
+    """
+    fail = [0] * len(t)
+    k = 0
+    for i in range(1, len(t)):
+        while k and t[i] != t[k]:
+            k = fail[k - 1]
+        if t[i] == t[k]:
+            k += 1
+        fail[i] = k
+    return fail

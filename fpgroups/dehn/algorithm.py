@@ -47,7 +47,7 @@ from ..errors import NotProvenError, SolverError
 from ..presentation import Presentation, WordInput
 from ..proofs import Consequence, Factor
 from ..solvers.base import Solver
-from ..words import Word
+from ..words import Word, prefix_function
 from .cancellation import _max_pieces
 
 __all__ = ["DehnSolver", "DehnReduction", "Replacement", "dehn_method", "TREFOIL_DEHN",
@@ -499,15 +499,7 @@ _BASE = 1_000_003
 def _period(t: tuple) -> int:
     """Return the least p such that ``t`` is a power of ``t[:p]`` (prefix function, linear)."""
     n = len(t)
-    fail = [0] * n
-    k = 0
-    for i in range(1, n):
-        while k and t[i] != t[k]:
-            k = fail[k - 1]
-        if t[i] == t[k]:
-            k += 1
-        fail[i] = k
-    p = n - fail[-1] if n else 1
+    p = n - prefix_function(t)[-1] if n else 1
     return p if n % p == 0 else n
 
 

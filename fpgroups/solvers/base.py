@@ -20,7 +20,7 @@ last Dehn's algorithm with ``complete=None`` and an :class:`IncompleteSolverWarn
 Examples
 --------
 >>> import fpgroups as fg
->>> s = fg.word_problem(fg.Presentation.parse("<a, b>"))
+>>> s = FreeSolver(fg.Presentation.parse("<a, b>"))
 >>> s.method, s.canonical, s.complete
 ('free', True, True)
 >>> s.equal("a b b^-1", "a"), s.is_identity("a b")
