@@ -74,8 +74,7 @@ def test_explicit_proof_and_unproven():
         iso.verify(solver=no_solver)
     assert not iso.verify(strict=False, solver=no_solver).proven
     # the default decider (the front door, registered at import) proves them
-    assert swap.check_well_defined().methods() == ["standard-form"] or \
-        swap.check_well_defined().proven
+    assert swap.check_well_defined().methods() == ["standard-form"]
     assert iso.verify().proven
 
 

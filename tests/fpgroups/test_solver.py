@@ -152,10 +152,9 @@ def test_a_cached_solver_cannot_be_changed_by_one_caller_for_the_next():
                         ("presentation", examples.get("Z2").presentation)):
         with pytest.raises(AttributeError, match="frozen"):
             setattr(s, name, value)
-    inner = getattr(s, "inner", None)
-    if inner is not None:
-        with pytest.raises(AttributeError, match="frozen"):
-            inner.complete = None
+    assert isinstance(s, IsomorphicSolver)     # the wrapped solver is frozen too
+    with pytest.raises(AttributeError, match="frozen"):
+        s.inner.complete = None
     assert word_problem(P) is s and s.complete is True
 
 
