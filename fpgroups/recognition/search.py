@@ -28,16 +28,16 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from math import gcd
 
-from ._runner import OutOfBudget, Runner, deadline_after
-from .errors import (BudgetExceededError, InvalidArgumentError, InvalidPresentationError,
+from .._runner import OutOfBudget, Runner, deadline_after
+from ..errors import (BudgetExceededError, InvalidArgumentError, InvalidPresentationError,
                      VerificationError)
-from .examples import free_abelian_group, surface_group, torus_knot_group
-from .homomorphism import Isomorphism
-from .invariants.abelian import abelian_invariants
-from .presentation import Presentation
-from .tietze.moves import add_generator, eliminate_generator, relabel, replace_relator
-from .tietze.simplification import simplify
-from .words import Word
+from ..examples import free_abelian_group, surface_group, torus_knot_group
+from ..homomorphism import Isomorphism
+from ..invariants.abelian import abelian_invariants
+from ..presentation import Presentation
+from ..tietze.moves import add_generator, eliminate_generator, relabel, replace_relator
+from ..tietze.simplification import simplify
+from ..words import Word
 
 __all__ = ["recognize", "Recognition", "RecognitionSearch"]
 

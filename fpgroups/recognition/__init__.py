@@ -1,0 +1,10 @@
+"""Recognize standard groups, with a verified isomorphism to the standard presentation.
+
+:func:`recognize` (in :mod:`fpgroups.recognition.search`) simplifies a presentation and
+matches standard forms, with a search over changes of generators; every name it returns
+carries an isomorphism whose ``verify()`` passed.
+"""
+
+from .search import Recognition, RecognitionSearch, recognize
+
+__all__ = ["recognize", "Recognition", "RecognitionSearch"]
