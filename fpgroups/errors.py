@@ -31,6 +31,7 @@ __all__ = [
     "InvalidOrderingError",
     "InvalidRuleError",
     "UnknownGroupError",
+    "InvalidPermutationActionError",
     "UnknownExampleError",
     "UnreadableInputError",
     "HomomorphismError",
@@ -155,6 +156,14 @@ class InvalidRuleError(InvalidArgumentError):
 
 class UnknownGroupError(InvalidArgumentError):
     """A finite group was named or given that the function does not know how to build."""
+
+
+class InvalidPermutationActionError(InvalidArgumentError):
+    """A coset table or permutation action is not a transitive action of the group.
+
+    The message names the generator whose entry is not a permutation, or the relator and
+    coset that fail, or the coset that cannot be reached.
+    """
 
 
 class UnknownExampleError(FPGroupsError, LookupError):
