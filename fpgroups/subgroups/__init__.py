@@ -15,6 +15,9 @@ Examples
 
 from .low_index import (LowIndexSearch, Subgroup, check_permutation_action, count_subgroups,
                         low_index_subgroups)
+from .reidemeister_schreier import (SubgroupPresentation, schreier_presentation,
+                                    subgroup_presentation)
 
 __all__ = ["LowIndexSearch", "Subgroup", "low_index_subgroups", "count_subgroups",
-           "check_permutation_action"]
+           "check_permutation_action", "SubgroupPresentation", "subgroup_presentation",
+           "schreier_presentation"]
