@@ -44,6 +44,10 @@ from .invariants import abelian_invariants, alexander_polynomial, count_homomorp
 from .rewriting import (KnuthBendix, OrderingRace, RewritingSolver, RewritingSystem,
                         knuth_bendix, search_orderings)
 from .dehn import DehnSearch, DehnSolver, check_dehn, small_cancellation
+# 4: subgroups of finite index (issue 16 parts 3-4: low-index search, Reidemeister-Schreier)
+from .errors import InvalidPermutationActionError
+from .subgroups import (LowIndexSearch, Subgroup, SubgroupPresentation, count_subgroups,
+                        low_index_subgroups, subgroup_presentation)
 # 5: recognition
 from .recognition import Recognition, RecognitionSearch, recognize
 # 6: the front door
@@ -76,4 +80,7 @@ __all__ = [
     "recognize", "Recognition", "word_problem",
     # the runners (fpgroups._runner.Runner: run_for, run_until, finished, stopped_by)
     "Runner", "OrderingRace", "DehnSearch", "RecognitionSearch",
+    # subgroups of finite index (issue 16 parts 3-4: low-index search, Reidemeister-Schreier)
+    "InvalidPermutationActionError", "LowIndexSearch", "Subgroup", "SubgroupPresentation",
+    "count_subgroups", "low_index_subgroups", "subgroup_presentation",
 ]

@@ -52,7 +52,7 @@ from ..presentation import Presentation
 from ..words import Word
 
 __all__ = ["Subgroup", "LowIndexSearch", "low_index_subgroups", "count_subgroups",
-           "MAX_INDEX", "act", "check_permutation_action"]
+           "MAX_INDEX", "act", "check_permutation_action", "schreier_transversal"]
 
 #: the largest index the search accepts (a guard against asking for the impossible: the
 #: number of subgroups of index n of F2 alone grows like n!)
@@ -112,7 +112,7 @@ def check_permutation_action(P: Presentation, permutations: object
     >>> check_permutation_action(P, [[1, 2, 0]])
     Traceback (most recent call last):
     ...
-    fpgroups.errors.InvalidPermutationActionError: relator 1 (a^2) does not fix coset 0 (it sends it to 2)
+    fpgroups.errors.InvalidPermutationActionError: relator 1 (a^2) does not fix coset 0 ...
     """
     if not isinstance(P, Presentation):
         raise InvalidArgumentError(f"need an fpgroups.Presentation, got {type(P).__name__}")
@@ -168,44 +168,59 @@ def check_permutation_action(P: Presentation, permutations: object
     return tuple(perms)
 
 
-def _schreier_generators(permutations: tuple[tuple[int, ...], ...]
-                         ) -> tuple[tuple[Word, ...], tuple[Word, ...]]:
-    """Return (coset representatives, Schreier generators) of the stabilizer of coset 0.
-
-    The representatives are a Schreier transversal (a breadth-first spanning tree, letters
-    in the order a, a^-1, b, b^-1, ...); the generators ``u_c x u_(c.x)^-1`` of the edges
-    off the tree, one per (coset, generator) pair not in the tree, generate the
-    stabilizer freely in the free group (Schreier's lemma).
-    """
-    k = len(permutations[0]) if permutations else 1
-    m = len(permutations)
-    inverse = []
+def _inverses(permutations: Sequence[Sequence[int]]) -> list[list[int]]:
+    out = []
     for p in permutations:
-        q = [0] * k
+        q = [0] * len(p)
         for i, j in enumerate(p):
             q[j] = i
-        inverse.append(q)
-    reps: list[Word | None] = [None] * k
-    reps[0] = Word()
-    tree = set()      # (coset, generator index) edges c -> c.g of the spanning tree
+        out.append(q)
+    return out
+
+
+def schreier_transversal(permutations: tuple[tuple[int, ...], ...]
+                         ) -> tuple[tuple[Word, ...], frozenset[tuple[int, int]]]:
+    """Return coset representatives closed under prefixes, and the edges of their tree.
+
+    The representatives ``u_c`` (``u_0`` empty) come from a breadth-first spanning tree of
+    the action, letters in the order a, a^-1, b, b^-1, ...; the tree's edges are given
+    as pairs ``(c, i)`` meaning ``c -> c . g_(i+1)`` (whichever way the tree uses it).
+
+    Examples
+    --------
+    >>> reps, tree = schreier_transversal(((1, 2, 0),))
+    >>> reps, sorted(tree)
+    ((Word([]), Word([1]), Word([-1])), [(0, 0), (2, 0)])
+    """
+    k = len(permutations[0]) if permutations else 1
+    inverse = _inverses(permutations)
+    reps: list[Word] = [Word()] * k
+    reached = [False] * k
+    reached[0] = True
+    tree = set()
     queue = [0]
     for c in queue:
         rc = reps[c]
-        assert rc is not None
-        for g in range(m):
+        for g in range(len(permutations)):
             for sign, d in ((1, permutations[g][c]), (-1, inverse[g][c])):
-                if reps[d] is None:
+                if not reached[d]:
+                    reached[d] = True
                     reps[d] = rc * Word._from_reduced((sign * (g + 1),))
                     tree.add((c, g) if sign == 1 else (d, g))
                     queue.append(d)
-    gens = []
-    done = [r for r in reps if r is not None]
-    for c in range(k):
-        for g in range(m):
-            if (c, g) not in tree:
-                d = permutations[g][c]
-                gens.append(done[c] * Word._from_reduced((g + 1,)) * done[d].inverse())
-    return tuple(done), tuple(gens)
+    return tuple(reps), frozenset(tree)
+
+
+def _schreier_generators(permutations: tuple[tuple[int, ...], ...]) -> tuple[Word, ...]:
+    """Return the Schreier generators ``u_c x u_(c.x)^-1`` of the stabilizer of coset 0.
+
+    One per (coset, generator) edge off the tree of :func:`schreier_transversal`; they
+    generate the stabilizer freely in the free group (Schreier's lemma).
+    """
+    reps, tree = schreier_transversal(permutations)
+    return tuple(reps[c] * Word._from_reduced((g + 1,)) * reps[permutations[g][c]].inverse()
+                 for c in range(len(reps)) for g in range(len(permutations))
+                 if (c, g) not in tree)
 
 
 @dataclass(frozen=True)
@@ -255,17 +270,12 @@ class Subgroup:
         perms = check_permutation_action(P, permutations)
         k = len(perms[0]) if perms else 1
         auts = sum(1 for s in range(k) if _renumbered(perms, s) == _renumbered(perms, 0))
-        return cls(P, perms, k // auts, _schreier_generators(perms)[1])
+        return cls(P, perms, k // auts, _schreier_generators(perms))
 
     def coset_table(self) -> tuple[tuple[int, ...], ...]:
         """Return the coset table: one row per coset, columns g1, g1^-1, g2, g2^-1, ..."""
         k = self.index
-        inv = []
-        for p in self.permutations:
-            q = [0] * k
-            for i, j in enumerate(p):
-                q[j] = i
-            inv.append(q)
+        inv = _inverses(self.permutations)
         return tuple(tuple(x for p, q in zip(self.permutations, inv, strict=True)
                            for x in (p[c], q[c])) for c in range(k))
 
@@ -312,13 +322,7 @@ class Subgroup:
 
 def _renumbered(perms: tuple[tuple[int, ...], ...], s: int) -> tuple[int, ...]:
     """Return the coset table renumbered from base coset ``s`` (a complete action), row-major."""
-    k = len(perms[0]) if perms else 1
-    inv = []
-    for p in perms:
-        q = [0] * k
-        for i, j in enumerate(p):
-            q[j] = i
-        inv.append(q)
+    inv = _inverses(perms)
     new = {s: 0}
     order = [s]
     out = []
@@ -545,7 +549,7 @@ class LowIndexSearch(Runner):
         same = self._canonical()
         perms = tuple(tuple(T[c][2 * g] for c in range(k)) for g in range(self._m))
         self.subgroups.append(Subgroup(self.presentation, perms, k // same,
-                                       _schreier_generators(perms)[1]))
+                                       _schreier_generators(perms)))
 
 
 def _sorted(subgroups: Sequence[Subgroup]) -> tuple[Subgroup, ...]:
@@ -579,7 +583,8 @@ def low_index_subgroups(P: Presentation, n: int, *, max_seconds: float | None = 
     Examples
     --------
     >>> import fpgroups as fg
-    >>> [(H.index, H.is_normal) for H in fg.low_index_subgroups(fg.examples.get("S3").presentation, 6)]
+    >>> S3 = fg.examples.get("S3").presentation
+    >>> [(H.index, H.is_normal) for H in fg.low_index_subgroups(S3, 6)]
     [(1, True), (2, True), (3, False), (6, True)]
     """
     check_on_budget(on_budget)

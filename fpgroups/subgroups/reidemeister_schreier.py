@@ -26,7 +26,7 @@ Examples
 >>> H = fg.low_index_subgroups(P, 2)[1]                          # A3, index 2
 >>> S = fg.subgroup_presentation(P, H)
 >>> str(S.presentation), S.index, S.verify()
-('<b_0 | b_0^3>', 2, True)
+('<b_1 | b_1^3>', 2, True)
 """
 
 from __future__ import annotations
@@ -41,7 +41,8 @@ from ..proofs import Consequence, Factor, map_consequence
 from ..tietze.moves import relabel
 from ..tietze.simplification import simplify
 from ..words import Word
-from .low_index import Subgroup, act, check_permutation_action
+from .low_index import (Subgroup, _inverses, act, check_permutation_action,
+                        schreier_transversal)
 
 __all__ = ["SubgroupPresentation", "subgroup_presentation", "schreier_presentation"]
 
@@ -124,32 +125,13 @@ def schreier_presentation(P: Presentation, permutations: object
     --------
     >>> H, inc, proofs = schreier_presentation(Presentation.parse("<a | a^4>"), [[1, 0]])
     >>> str(H), inc.format()
-    '<a_1 | a_1^2>', 'a_1 -> a^2'
+    ('<a_1 | a_1^2>', 'a_1 -> a^2')
     """
     perms = check_permutation_action(P, permutations)
     k = len(perms[0]) if perms else 1
     m = P.n_generators
-    inverse = []
-    for p in perms:
-        q = [0] * k
-        for i, j in enumerate(p):
-            q[j] = i
-        inverse.append(q)
-    # the Schreier transversal: a breadth-first spanning tree, letters a, a^-1, b, ...
-    reps: list[Word | None] = [None] * k
-    reps[0] = Word()
-    tree: set[tuple[int, int]] = set()
-    queue = [0]
-    for c in queue:
-        rc = reps[c]
-        assert rc is not None
-        for g in range(m):
-            for sign, d in ((1, perms[g][c]), (-1, inverse[g][c])):
-                if reps[d] is None:
-                    reps[d] = rc * Word._from_reduced((sign * (g + 1),))
-                    tree.add((c, g) if sign == 1 else (d, g))
-                    queue.append(d)
-    u = [r if r is not None else Word() for r in reps]
+    inverse = _inverses(perms)
+    u, tree = schreier_transversal(perms)
     edges = [(c, g) for c in range(k) for g in range(m) if (c, g) not in tree]
     number = {e: j + 1 for j, e in enumerate(edges)}
     images = [u[c] * Word._from_reduced((g + 1,)) * u[perms[g][c]].inverse()
@@ -232,8 +214,8 @@ def subgroup_presentation(P: Presentation, subgroup: object, *, simplify_result:
         if subgroup.presentation != P:
             raise InvalidArgumentError("the subgroup is a subgroup of another presentation")
         permutations: object = subgroup.permutations
-    elif callable(getattr(subgroup, "permutations", None)):
-        permutations = subgroup.permutations()  # type: ignore[union-attr]
+    elif callable(method := getattr(subgroup, "permutations", None)):
+        permutations = method()
     else:
         permutations = subgroup
     perms = check_permutation_action(P, permutations)
@@ -244,7 +226,9 @@ def subgroup_presentation(P: Presentation, subgroup: object, *, simplify_result:
         Q, iso = relabel(H)                   # the identity move
     back = iso.backward                       # Q -> H
     iso_proofs = iso.proofs
-    assert iso_proofs is not None, "Tietze isomorphisms carry proofs"
+    if iso_proofs is None:      # Tietze isomorphisms always carry proofs
+        raise VerificationError("the Tietze isomorphism came without proofs",
+                                check="simplification")
     composite = back.then(inclusion)          # Q -> P
     q_proofs = tuple(map_consequence(p, inclusion, proofs) for p in iso_proofs[1])
     k = len(perms[0]) if perms else 1
