@@ -387,10 +387,12 @@ class LowIndexSearch(Runner):
                     rot = cols[i:] + cols[:i]
                     rotations[rot[0]].add(tuple(rot[1:]))
         self._rotations = [sorted(s, key=lambda t: (len(t), t)) for s in rotations]
-        self._table = [[-1] * L for _ in range(n)]
+        # the coset table, flat: entry (c, x) at c * L + x holds the *row offset* d * L of
+        # the coset d = c . x (or -1), so tracing a word is one subscript per letter
+        self._table = [-1] * (n * L)
         self._ncos = 1
-        self._trail: list[tuple[int, int]] = []
-        # frames: [row, column, candidates, next candidate, trail mark, ncos mark]
+        self._trail: list[int] = []          # flat positions set (each with its inverse)
+        # frames: [position, candidates (row offsets), next candidate, trail mark, ncos mark]
         self._stack: list[list] = []
         self._done = False
         self._expand(0)
@@ -401,78 +403,87 @@ class LowIndexSearch(Runner):
         return self._done
 
     # -- the search --------------------------------------------------------------------
-    def _expand(self, start: int) -> None:
-        """Push the branches of the first undefined entry at or after ``start`` (row-major)."""
+    def _expand(self, pos: int) -> None:
+        """Push the branches of the first undefined entry at or after ``pos`` (row-major)."""
         T = self._table
         L = self._L
         ncos = self._ncos
-        pos = start
         end = ncos * L
-        while pos < end and T[pos // L][pos % L] >= 0:
+        while pos < end and T[pos] >= 0:
             pos += 1
         if pos == end:
             self._record()
             if not self._stack:
                 self._done = True
             return
-        c, x = divmod(pos, L)
-        y = x ^ 1
-        cands = [d for d in range(ncos) if T[d][y] < 0]
+        y = (pos % L) ^ 1
+        cands = [d for d in range(0, end, L) if T[d + y] < 0]
         if ncos < self.n:
-            cands.append(ncos)
-        self._stack.append([c, x, cands, 0, len(self._trail), ncos])
+            cands.append(end)
+        self._stack.append([pos, cands, 0, len(self._trail), ncos])
+
+    def _undo(self, mark: int) -> None:
+        T = self._table
+        trail = self._trail
+        L = self._L
+        while len(trail) > mark:
+            p = trail.pop()
+            d = T[p]
+            T[p] = -1
+            T[d + ((p % L) ^ 1)] = -1
 
     def _step(self) -> None:
         stack = self._stack
         T = self._table
         trail = self._trail
+        L = self._L
         tried = 0
         while stack and tried < _BATCH:
             frame = stack[-1]
-            c, x, cands, i, mark, ncos = frame
-            while len(trail) > mark:           # undo to the frame's state
-                a, z = trail.pop()
-                b = T[a][z]
-                T[a][z] = -1
-                T[b][z ^ 1] = -1
+            pos, cands, i, mark, ncos = frame
+            if len(trail) > mark:
+                self._undo(mark)
             self._ncos = ncos
             if i == len(cands):
                 stack.pop()
                 continue
-            frame[3] = i + 1
+            frame[2] = i + 1
             d = cands[i]
             tried += 1
-            if d == ncos:
+            if d == ncos * L:
                 self._ncos = ncos + 1
-            T[c][x] = d
-            T[d][x ^ 1] = c
-            trail.append((c, x))
-            if self._deduce(c, x) and self._canonical() >= 0:
-                self._expand(c * self._L + x)
+            T[pos] = d
+            x = pos % L
+            T[d + (x ^ 1)] = pos - x
+            trail.append(pos)
+            if self._deduce(pos) and self._canonical() >= 0:
+                self._expand(pos)
         self.steps += tried
         if not stack:
-            while trail:
-                a, z = trail.pop()
-                b = T[a][z]
-                T[a][z] = -1
-                T[b][z ^ 1] = -1
+            self._undo(0)
             self._done = True
 
-    def _deduce(self, c0: int, x0: int) -> bool:
-        """Trace the relators through the new entry (c0, x0) and its deductions; False: dead."""
+    def _deduce(self, pos0: int) -> bool:
+        """Trace the relators through the new entry at ``pos0`` and its deductions.
+
+        Returns False when a relator cannot close (the branch is dead).
+        """
         T = self._table
         rotations = self._rotations
         trail = self._trail
-        queue = [(c0, x0)]
+        L = self._L
+        queue = [pos0]
         while queue:
-            c, x = queue.pop()
-            start = T[c][x]
+            pos = queue.pop()
+            x = pos % L
+            c = pos - x                    # the row offset of the coset
+            start = T[pos]
             for rest in rotations[x]:
                 k = len(rest)
                 f = start
                 i = 0
                 while i < k:
-                    y = T[f][rest[i]]
+                    y = T[f + rest[i]]
                     if y < 0:
                         break
                     f = y
@@ -484,7 +495,7 @@ class LowIndexSearch(Runner):
                 b = c
                 j = k - 1
                 while j >= i:
-                    y = T[b][rest[j] ^ 1]
+                    y = T[b + (rest[j] ^ 1)]
                     if y < 0:
                         break
                     b = y
@@ -493,10 +504,10 @@ class LowIndexSearch(Runner):
                     return False
                 if j == i:
                     z = rest[i]
-                    T[f][z] = b
-                    T[b][z ^ 1] = f
-                    trail.append((f, z))
-                    queue.append((f, z))
+                    T[f + z] = b
+                    T[b + (z ^ 1)] = f
+                    trail.append(f + z)
+                    queue.append(f + z)
         return True
 
     def _canonical(self) -> int:
@@ -508,28 +519,29 @@ class LowIndexSearch(Runner):
         """
         T = self._table
         L = self._L
-        ncos = self._ncos
+        end = self._ncos * L
         same = 1
-        for s in range(1, ncos):
-            new = [-1] * ncos
-            order = [s]
+        for s in range(L, end, L):
+            new = [-1] * end          # old row offset -> new row offset
+            order = [s]               # new coset number -> old row offset
             new[s] = 0
-            verdict = 0          # 0: equal so far; 1: larger or undecided
-            for r in range(ncos):
-                if r >= len(order):
+            top = L                   # the next new row offset
+            verdict = 0               # 0: equal so far; 1: larger or undecided
+            for r in range(0, end, L):
+                if r >= top:
                     verdict = 1
                     break
-                old_row = T[order[r]]
-                row = T[r]
+                old = order[r // L]
                 for x in range(L):
-                    e = old_row[x]
-                    t = row[x]
+                    e = T[old + x]
+                    t = T[r + x]
                     if e < 0 or t < 0:
                         verdict = 1
                         break
                     ne = new[e]
                     if ne < 0:
-                        ne = new[e] = len(order)
+                        ne = new[e] = top
+                        top += L
                         order.append(e)
                     if ne != t:
                         if ne < t:
@@ -545,9 +557,10 @@ class LowIndexSearch(Runner):
     def _record(self) -> None:
         """Keep the complete, canonical table on top of the search as a :class:`Subgroup`."""
         T = self._table
+        L = self._L
         k = self._ncos
         same = self._canonical()
-        perms = tuple(tuple(T[c][2 * g] for c in range(k)) for g in range(self._m))
+        perms = tuple(tuple(T[c * L + 2 * g] // L for c in range(k)) for g in range(self._m))
         self.subgroups.append(Subgroup(self.presentation, perms, k // same,
                                        _schreier_generators(perms)))
 
