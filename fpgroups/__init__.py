@@ -44,6 +44,9 @@ from .invariants import abelian_invariants, alexander_polynomial, count_homomorp
 from .rewriting import (KnuthBendix, OrderingRace, RewritingSolver, RewritingSystem,
                         knuth_bendix, search_orderings)
 from .dehn import DehnSearch, DehnSolver, check_dehn, small_cancellation
+# 4: coset enumeration (Todd-Coxeter), orders, the finite solver (issue 16, parts 1-2)
+from .cosets import CosetCertificate, CosetEnumeration, CosetTable, enumerate_cosets
+from .errors import EnumerationBudgetError
 # 5: recognition
 from .recognition import Recognition, RecognitionSearch, recognize
 # 6: the front door
@@ -76,4 +79,7 @@ __all__ = [
     "recognize", "Recognition", "word_problem",
     # the runners (fpgroups._runner.Runner: run_for, run_until, finished, stopped_by)
     "Runner", "OrderingRace", "DehnSearch", "RecognitionSearch",
+    # coset enumeration, orders, the finite solver (issue 16, parts 1-2)
+    "CosetEnumeration", "CosetTable", "CosetCertificate", "enumerate_cosets",
+    "EnumerationBudgetError",
 ]

@@ -37,6 +37,7 @@ __all__ = [
     "SolverError",
     "NotProvenError",
     "BudgetExceededError",
+    "EnumerationBudgetError",
     "MissingExtraError",
     "BatchError",
     "TaskTimeoutError",
@@ -196,6 +197,20 @@ class BudgetExceededError(SolverError):
         super().__init__(message)
         self.partial = partial
         self.budget = budget
+
+
+class EnumerationBudgetError(BudgetExceededError):
+    """A coset enumeration stopped at a bound (``max_cosets``, ``max_seconds``) unfinished.
+
+    A stopped enumeration never reports an index: the incomplete table bounds nothing.
+
+    Attributes
+    ----------
+    partial : object
+        The :class:`~fpgroups.cosets.CosetEnumeration` runner as it stopped (resumable).
+    budget : str
+        Which bound ran out, e.g. ``'max_cosets=1000'`` or ``'max_seconds=0.5'``.
+    """
 
 
 class MissingExtraError(FPGroupsError, ImportError):
