@@ -46,7 +46,7 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
-from .._runner import Runner, budget_exceeded, check_on_budget
+from .._runner import Runner, budget_exceeded, check_on_budget, deadline_after
 from ..errors import InvalidArgumentError, InvalidPermutationActionError
 from ..presentation import Presentation
 from ..words import Word
@@ -601,6 +601,7 @@ def low_index_subgroups(P: Presentation, n: int, *, max_seconds: float | None = 
     [(1, True), (2, True), (3, False), (6, True)]
     """
     check_on_budget(on_budget)
+    deadline_after(max_seconds)          # refuses a negative, infinite or NaN budget
     search = LowIndexSearch(P, n)
     search.run_until(None, max_seconds, progress)
     found = _sorted(search.subgroups)

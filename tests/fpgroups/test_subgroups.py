@@ -309,3 +309,55 @@ def test_subgroup_presentation_accepts_tables_subgroups_and_permutations():
     assert fg.abelian_invariants(a.presentation) == fg.abelian_invariants(c.presentation) == (2,)
     for S in (a, b, c):
         assert S.verify() and S.index == 3
+
+
+# -- the command line -------------------------------------------------------------------
+def test_low_index_command_text_and_json(capsys):
+    import json
+
+    from fpgroups.cli import main
+    assert main(["low-index", "trefoil", "--index", "4", "--homology"]) == 0
+    out = capsys.readouterr().out
+    assert "index 1: 1, index 2: 1, index 3: 2, index 4: 3" in out
+    assert "H1 (3, 0)" in out and "H1 (2, 2, 0)" in out          # the cyclic covers
+    assert main(["low-index", "Z2", "--index", "4", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["counts"] == {"1": 1, "2": 3, "3": 4, "4": 7}
+    assert data["subgroups_total"] == 15                           # sigma(1..4)
+    Z2 = fg.examples.get("Z2").presentation
+    for row in data["subgroups"]:
+        assert Subgroup.from_permutations(Z2, row["permutations"]).verify()
+
+
+def test_subgroup_command_presents_the_subgroup_with_its_inclusion(capsys):
+    import json
+
+    from fpgroups.cli import main
+    assert main(["subgroup", "trefoil", "--gens", "x y x, x^2", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    T = fg.examples.get("trefoil").presentation
+    Q = fg.Presentation.parse(data["presentation"])
+    inclusion = fg.Homomorphism(Q, T, data["inclusion"])
+    assert data["index"] == 3 and data["verified"]
+    assert Subgroup.from_permutations(T, data["permutations"]).index == 3
+    assert all(Subgroup.from_permutations(T, data["permutations"]).contains(w)
+               for w in inclusion.images)
+    assert main(["subgroup", "S3", "--gens", "b"]) == 0
+    out = capsys.readouterr().out
+    assert "index         2" in out and "b_1^3" in out
+
+
+@pytest.mark.parametrize("argv, match", [
+    (["low-index", "trefoil", "--index", "0"], "--index"),
+    (["low-index", "trefoil", "--index", "3", "--budget", "nan"], "--budget"),
+    (["low-index", "F3", "--index", "7", "--budget", "0.05"], "out of budget"),
+    (["subgroup", "S3", "--gens", "a c"], "unknown generator 'c'"),
+    (["subgroup", "S3", "--gens", "a,"], "empty word"),
+    (["subgroup", "S3", "--gens", "a", "--budget", "-1"], "--budget"),
+    (["subgroup", "trefoil", "--gens", "x", "--budget", "0.2"], "no index"),  # infinite index
+])
+def test_subgroup_commands_exit_2_with_one_line_on_bad_input(argv, match, capsys):
+    from fpgroups.cli import main
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and match in err[0]
