@@ -438,7 +438,9 @@ class LowIndexSearch(Runner):
         trail = self._trail
         L = self._L
         tried = 0
-        while stack and tried < _BATCH:
+        left = self._steps_left()
+        batch = _BATCH if left is None else max(1, min(_BATCH, left))
+        while stack and tried < batch:
             frame = stack[-1]
             pos, cands, i, mark, ncos = frame
             if len(trail) > mark:

@@ -21,6 +21,7 @@ from fpgroups.recognition import RecognitionSearch
 from fpgroups.rewriting.completion import KnuthBendix
 from fpgroups.rewriting.ordering_search import OrderingRace, candidate_orderings, search_orderings
 from fpgroups.rewriting.system import RewritingSystem, knuth_bendix
+from fpgroups.subgroups import LowIndexSearch
 
 
 def _P(name):
@@ -50,6 +51,10 @@ def _recognition_outcome(search):
     return None if r is None else (r.name, str(r.standard), str(r.iso.forward) if r.iso else None)
 
 
+def _low_index_outcome(search):
+    return search.finished, sorted((H.index, H.permutations) for H in search.subgroups)
+
+
 # name: (make on an input it finishes on, outcome, make on a hard input)
 RUNNERS = {
     "knuth-bendix": (lambda: KnuthBendix(_P("BS12"), "recursive"), _kb_outcome,
@@ -60,6 +65,8 @@ RUNNERS = {
                     lambda: DehnSearch(_P("ZxZ2"), 20, 10**9)),
     "recognition": (lambda: RecognitionSearch(_P("robots3")), _recognition_outcome,
                     lambda: RecognitionSearch(_P("P4"), depth=6, beam=50, max_nodes=10**6)),
+    "low-index": (lambda: LowIndexSearch(_P("surface2"), 3), _low_index_outcome,
+                  lambda: LowIndexSearch(_P("F3"), 12)),
 }
 OWN_BOUNDS = {"max_rules", "max_candidates"}
 
