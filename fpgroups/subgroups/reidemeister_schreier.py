@@ -211,7 +211,7 @@ def subgroup_presentation(P: Presentation, subgroup: object, *, simplify_result:
         raise InvalidArgumentError(f"subgroup_presentation needs an fpgroups.Presentation, "
                                    f"got {type(P).__name__}")
     if isinstance(subgroup, Subgroup):
-        if subgroup.presentation != P:
+        if subgroup.group != P:
             raise InvalidArgumentError("the subgroup is a subgroup of another presentation")
         permutations: object = subgroup.permutations
     elif callable(method := getattr(subgroup, "permutations", None)):
