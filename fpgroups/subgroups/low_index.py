@@ -43,7 +43,8 @@ Examples
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+import operator
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 from .._runner import Runner, budget_exceeded, check_on_budget, deadline_after
@@ -91,6 +92,12 @@ def act(permutations: Sequence[Sequence[int]], coset: int, w: Word) -> int:
     return c
 
 
+def _is_sequence(x: object) -> bool:
+    """Return True for a list, tuple, range or numpy array; False for text or a mapping."""
+    return (not isinstance(x, (str, bytes, Mapping)) and hasattr(x, "__len__")
+            and hasattr(x, "__iter__"))
+
+
 def check_permutation_action(P: Presentation, permutations: object
                              ) -> tuple[tuple[int, ...], ...]:
     """Check that ``permutations`` is a transitive action of ``P``; return it as tuples.
@@ -116,25 +123,30 @@ def check_permutation_action(P: Presentation, permutations: object
     """
     if not isinstance(P, Presentation):
         raise InvalidArgumentError(f"need an fpgroups.Presentation, got {type(P).__name__}")
-    if isinstance(permutations, (str, bytes)) or not isinstance(permutations, Sequence):
+    if not _is_sequence(permutations):
         raise InvalidPermutationActionError(
             f"a permutation action is a sequence of one permutation per generator, got "
             f"{type(permutations).__name__}")
-    if len(permutations) != P.n_generators:
+    items: list = list(permutations)  # type: ignore[call-overload]
+    if len(items) != P.n_generators:
         raise InvalidPermutationActionError(
-            f"{len(permutations)} permutations given for {P.n_generators} generators "
+            f"{len(items)} permutations given for {P.n_generators} generators "
             f"({', '.join(P.generators) or 'none'})")
     perms: list[tuple[int, ...]] = []
     k = None
-    for g, p in zip(P.generators, permutations, strict=True):
-        if isinstance(p, (str, bytes)) or not isinstance(p, Sequence):
+    for g, p in zip(P.generators, items, strict=True):
+        if not _is_sequence(p):
             raise InvalidPermutationActionError(
                 f"the entry of generator {g!r} is a {type(p).__name__}, not a sequence of "
                 f"coset numbers")
-        t = tuple(p)
-        if not all(type(i) is int for i in t):
+        try:       # ints, or integers of other types (numpy); never bools
+            if any(isinstance(i, bool) for i in p):
+                raise TypeError
+            t = tuple(operator.index(i) for i in p)
+        except TypeError:
             raise InvalidPermutationActionError(
-                f"the entry of generator {g!r} holds something other than int coset numbers")
+                f"the entry of generator {g!r} holds something other than integer coset "
+                f"numbers") from None
         if k is None:
             k = len(t)
         if len(t) != k or sorted(t) != list(range(k)):
@@ -395,7 +407,11 @@ class LowIndexSearch(Runner):
         # frames: [position, candidates (row offsets), next candidate, trail mark, ncos mark]
         self._stack: list[list] = []
         self._done = False
-        self._expand(0)
+        if L == 0:        # the trivial group: its only subgroup is itself, of index 1
+            self.subgroups.append(Subgroup(P, (), 1, ()))
+            self._done = True
+        else:
+            self._expand(0)
 
     @property
     def finished(self) -> bool:

@@ -53,6 +53,15 @@ def test_free_group_counts_are_the_published_ones():
     assert count_subgroups(F3, 3, conjugacy_classes=False) == {1: 1, 2: 7, 3: 97}  # A003320
 
 
+def test_trivial_and_degenerate_presentations():
+    import numpy as np
+    assert count_subgroups(fg.Presentation([], []), 3) == {1: 1, 2: 0, 3: 0}
+    assert count_subgroups(fg.Presentation.parse("<a, b | a>"), 4) == {1: 1, 2: 1, 3: 1, 4: 1}
+    Z2 = fg.Presentation.parse("<a | a^2>")
+    S = subgroup_presentation(Z2, np.array([[1, 0]]))          # numpy integers are accepted
+    assert S.index == 2 and S.presentation.n_generators == 0 and S.verify()
+
+
 def test_z2_has_sigma_n_subgroups_of_index_n_all_normal():
     Z2 = fg.examples.get("Z2").presentation
     subs = low_index_subgroups(Z2, 8)
@@ -251,6 +260,12 @@ def test_bad_input_gives_typed_errors_naming_it():
         subgroup_presentation(P, [[1, 0, 2], [1, 2, 0]])
     with pytest.raises(fg.InvalidPermutationActionError, match="'x'.*str"):
         subgroup_presentation(P, ["ab", [0]])
+    with pytest.raises(fg.InvalidPermutationActionError, match="integer coset numbers"):
+        subgroup_presentation(P, [[True, False], [0, 1]])
+    with pytest.raises(fg.InvalidPermutationActionError, match="got dict"):
+        subgroup_presentation(P, {"x": [0], "y": [0]})
+    with pytest.raises(fg.InvalidPermutationActionError, match="at least one coset"):
+        subgroup_presentation(P, [[], []])
     H = low_index_subgroups(P, 2)[1]
     with pytest.raises(fg.UnknownGeneratorError, match="'z'"):
         H.contains("x z")
