@@ -2,7 +2,8 @@
 
 Counts are checked against published values (F2: OEIS A003319 and A057005; Z^2: sigma(n)),
 against Culler-Dunfield's ``low_index`` package (the test extra) on the whole catalogue
-and on knot and link groups built by ``topo``, and by hypothesis against random actions.
+and on knot and link groups built by ``topo``, against Hall's count of transitive
+actions by brute force, against Todd-Coxeter, and by hypothesis against random actions.
 Reidemeister-Schreier is checked by the Schreier index formula on free groups, by the
 kernel of B_n -> S_n (abelian invariants and low-index counts of P_n, n = 3, 4) and by
 the cyclic covers of the trefoil and the figure-eight knot (homology predicted by the
@@ -83,14 +84,14 @@ def test_finite_groups_index_of_the_trivial_subgroup_is_the_order():
 
 
 # -- against low_index ------------------------------------------------------------------
-CATALOGUE_BOUND = {"surface2": 3, "surface3": 2, "P4": 2, "robots4": 2, "B4": 3,
-                   "heisenberg": 4, "F3": 3, "Z3": 4, "S4": 4, "A5": 5}
+CATALOGUE_BOUND = {"surface2": 3, "surface3": 2, "P4": 3, "robots3": 4,
+                   "robots3_abbreviated": 4, "F3": 4, "ZxF2": 4, "P3": 4, "Fib25": 5}
 
 
 @pytest.mark.parametrize("name", fg.examples.names())
 def test_catalogue_counts_agree_with_low_index(name):
     P = fg.examples.get(name).presentation
-    n = CATALOGUE_BOUND.get(name, 5 if P.n_generators <= 2 else 4)
+    n = CATALOGUE_BOUND.get(name, 6 if P.n_generators <= 2 else 5)
     ours = count_subgroups(P, n, max_seconds=30)
     assert ours == low_index_counts(P, n), name
 
@@ -405,3 +406,28 @@ def test_subgroup_commands_exit_2_with_one_line_on_bad_input(argv, match, capsys
     assert main(argv) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and match in err[0]
+
+
+def transitive_homomorphisms(P: fg.Presentation, k: int) -> int:
+    """Count the transitive homomorphisms P -> S_k by brute force (P on two generators)."""
+    perms = list(itertools.permutations(range(k)))
+    count = 0
+    for x in perms:
+        for y in perms:
+            if _reachable([x, y]) and all(
+                    fg.subgroups.low_index.act((x, y), c, r) == c
+                    for r in P.relators for c in range(k)):
+                count += 1
+    return count
+
+
+@pytest.mark.parametrize("name, top", [("trefoil", 5), ("klein_bottle", 4), ("modular", 5),
+                                       ("BS12", 4)])
+def test_counts_agree_with_hall_counting_of_transitive_actions(name, top):
+    """An independent method (M. Hall, 1949): the subgroups of index k number the
+    transitive homomorphisms to S_k divided by (k - 1)!."""
+    import math
+    P = fg.examples.get(name).presentation
+    ours = count_subgroups(P, top, conjugacy_classes=False)
+    for k in range(1, top + 1):
+        assert transitive_homomorphisms(P, k) == ours[k] * math.factorial(k - 1), (name, k)
