@@ -431,3 +431,13 @@ def test_counts_agree_with_hall_counting_of_transitive_actions(name, top):
     ours = count_subgroups(P, top, conjugacy_classes=False)
     for k in range(1, top + 1):
         assert transitive_homomorphisms(P, k) == ours[k] * math.factorial(k - 1), (name, k)
+
+
+def test_values_pickle():
+    import pickle
+    P = fg.examples.get("trefoil").presentation
+    H = low_index_subgroups(P, 4)[-1]
+    assert pickle.loads(pickle.dumps(H)) == H
+    S = subgroup_presentation(P, H)
+    T = pickle.loads(pickle.dumps(S))
+    assert T.presentation == S.presentation and T.verify()
