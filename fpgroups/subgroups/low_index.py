@@ -407,6 +407,7 @@ class LowIndexSearch(Runner):
         # frames: [position, candidates (row offsets), next candidate, trail mark, ncos mark]
         self._stack: list[list] = []
         self._done = False
+        self._same = 1                       # automorphisms of the table last tested
         if L == 0:        # the trivial group: its only subgroup is itself, of index 1
             self.subgroups.append(Subgroup(P, (), 1, ()))
             self._done = True
@@ -459,8 +460,11 @@ class LowIndexSearch(Runner):
         while stack and tried < batch:
             frame = stack[-1]
             pos, cands, i, mark, ncos = frame
-            if len(trail) > mark:
-                self._undo(mark)
+            while len(trail) > mark:           # undo to the frame's state
+                p = trail.pop()
+                e = T[p]
+                T[p] = -1
+                T[e + ((p % L) ^ 1)] = -1
             self._ncos = ncos
             if i == len(cands):
                 stack.pop()
@@ -474,8 +478,11 @@ class LowIndexSearch(Runner):
             x = pos % L
             T[d + (x ^ 1)] = pos - x
             trail.append(pos)
-            if self._deduce(pos) and self._canonical() >= 0:
-                self._expand(pos)
+            if self._deduce(pos):
+                same = self._canonical()
+                if same >= 0:
+                    self._same = same
+                    self._expand(pos)
         self.steps += tried
         if not stack:
             self._undo(0)
@@ -577,7 +584,7 @@ class LowIndexSearch(Runner):
         T = self._table
         L = self._L
         k = self._ncos
-        same = self._canonical()
+        same = self._same           # _canonical() of this (complete) table, just computed
         perms = tuple(tuple(T[c * L + 2 * g] // L for c in range(k)) for g in range(self._m))
         self.subgroups.append(Subgroup(self.presentation, perms, k // same,
                                        _schreier_generators(perms)))
