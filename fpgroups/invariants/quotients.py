@@ -9,6 +9,7 @@ Examples
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass
 from itertools import permutations
 
@@ -18,7 +19,8 @@ from ..presentation import Presentation
 from ..tietze.simplification import simplify as _simplify
 from .abelian import _require_presentation
 
-__all__ = ['count_homomorphisms', 'HomomorphismCount', 'permutation_group', 'MAX_NAMED_DEGREE']
+__all__ = ['count_homomorphisms', 'HomomorphismCount', 'permutation_group', 'MAX_NAMED_DEGREE',
+           'homomorphism_search']
 
 
 #: Largest degree of a named group 'S<n>'/'A<n>' (S8 has 40,320 elements; every element is
@@ -105,12 +107,61 @@ def count_homomorphisms(P: Presentation, G, simplify: bool = True, *,
         P = _simplify(P, max_seconds=share)[0]
     elems = permutation_group(G)
     order = len(elems)
+    if P.n_generators == 0:
+        return HomomorphismCount(1, int(order == 1), 1, int(order == 1))
+    totals = [0, 0, 0, 0]          # homs, epis, homs up to conjugacy, epis up to conjugacy
+    gen_cache: dict = {}
+    for found in homomorphism_search(P, elems):
+        if found is None:          # a tick: the search visited a few more nodes
+            if past(deadline):
+                raise budget_exceeded(f"count_homomorphisms did not finish within "
+                                      f"max_seconds={max_seconds} (partial counts: "
+                                      f"{totals[0]} homomorphisms so far)", None,
+                                      f"max_seconds={max_seconds}")
+            continue
+        images, size, least = found
+        epi = _generated_order(images, gen_cache) == order
+        totals[0] += size
+        totals[1] += size if epi else 0
+        if least:
+            totals[2] += 1
+            totals[3] += 1 if epi else 0
+    return HomomorphismCount(*totals)
+
+
+#: The search yields None (a tick, for the caller's budget check) every this many nodes.
+TICK_NODES = 32
+
+
+def homomorphism_search(P: Presentation, elems: list[tuple[int, ...]]
+                        ) -> Iterator[tuple[tuple[tuple[int, ...], ...], int, bool] | None]:
+    """Yield the homomorphisms ``P -> G`` whose first image is least in its conjugacy class.
+
+    Backtracking over images of the generators (``elems``: every element of ``G``, sorted,
+    as from :func:`permutation_group`), checking each relator as soon as its generators
+    have images. A word acts on points from the left to the right: the image of ``x y``
+    sends ``i`` to ``y[x[i]]``. Each homomorphism is yielded as ``(images, size,
+    least)``: the images of the generators, the size of the first image's conjugacy class
+    (the number of conjugates of this homomorphism it stands for), and whether it is least
+    among its conjugates by the centralizer of the first image (exactly one such per
+    conjugacy class of homomorphisms). ``None`` is yielded every :data:`TICK_NODES`
+    nodes, so a caller can keep a budget and resume the search later (memory stays
+    bounded by ``G`` and ``P``).
+
+    Examples
+    --------
+    >>> import fpgroups as fg
+    >>> P = fg.Presentation.parse("<a | a^2>")
+    >>> [f for f in homomorphism_search(P, permutation_group("S3")) if f]
+    [(((0, 1, 2),), 1, True), (((0, 2, 1),), 3, True)]
+    """
     n = P.n_generators
     inverse = {p: _inv(p) for p in elems}
     due: list[list] = [[] for _ in range(n + 1)]
     for r in P.relators:
         due[r.max_generator()].append(r.letters)
     assign: list = [None] * n
+    identity = tuple(range(len(elems[0])))
 
     def value(word):
         acc = None
@@ -119,71 +170,52 @@ def count_homomorphisms(P: Presentation, G, simplify: bool = True, *,
             acc = p if acc is None else tuple(p[i] for i in acc)
         return acc
 
-    identity = tuple(range(len(elems[0])))
-    if any(value(w) not in (None, identity) for w in due[0]):
-        return HomomorphismCount(0, 0, 0, 0)
-    if n == 0:
-        return HomomorphismCount(1, int(order == 1), 1, int(order == 1))
-    totals = [0, 0, 0, 0]          # homs, epis, homs up to conjugacy, epis up to conjugacy
-    gen_cache: dict = {}
+    if n == 0 or any(value(w) not in (None, identity) for w in due[0]):
+        return
     nodes = [0]
-
-    def conj(g, gi, p):
-        return tuple(g[p[gi[i]]] for i in range(len(g)))
-
-    def least_among_conjugates(centralizer) -> bool:
-        tail = assign[1:]
-        for g in centralizer:
-            gi = inverse[g]
-            for p in tail:
-                q = conj(g, gi, p)
-                if q != p:
-                    if q < p:
-                        return False
-                    break
-        return True
-
-    def found(size, centralizer):
-        epi = _generated_order(assign, gen_cache) == order
-        totals[0] += size
-        totals[1] += size if epi else 0
-        if least_among_conjugates(centralizer):
-            totals[2] += 1
-            totals[3] += 1 if epi else 0
 
     def extend(k, size, centralizer):
         if k == n:
-            found(size, centralizer)
+            images = tuple(assign)
+            yield images, size, _least_among_conjugates(images, centralizer, inverse)
             return
         for p in elems:
             nodes[0] += 1
-            if nodes[0] & 31 == 0 and past(deadline):
-                raise budget_exceeded(f"count_homomorphisms did not finish within "
-                                      f"max_seconds={max_seconds} (partial counts: "
-                                      f"{totals[0]} homomorphisms so far)", None,
-                                      f"max_seconds={max_seconds}")
+            if nodes[0] % TICK_NODES == 0:
+                yield None
             assign[k] = p
             if all(value(w) == identity for w in due[k + 1]):
-                extend(k + 1, size, centralizer)
+                yield from extend(k + 1, size, centralizer)
         assign[k] = None
 
-    for rep, size, centralizer in _conjugacy_classes(elems, inverse, deadline, max_seconds):
+    for rep, size, centralizer in _conjugacy_classes(elems, inverse):
+        yield None
         assign[0] = rep
         if all(value(w) == identity for w in due[1]):
-            extend(1, size, centralizer)
+            yield from extend(1, size, centralizer)
         assign[0] = None
-    return HomomorphismCount(*totals)
 
 
-def _conjugacy_classes(elems, inverse, deadline, max_seconds):
+def _least_among_conjugates(images, centralizer, inverse) -> bool:
+    """Is ``images`` least (lexicographically, after the first) among its conjugates?"""
+    tail = images[1:]
+    for g in centralizer:
+        gi = inverse[g]
+        for p in tail:
+            q = tuple(g[p[gi[i]]] for i in range(len(g)))
+            if q != p:
+                if q < p:
+                    return False
+                break
+    return True
+
+
+def _conjugacy_classes(elems, inverse):
     """Yield ``(least element, size, centralizer)`` per conjugacy class of the sorted ``elems``."""
     seen: set = set()
     for e in elems:
         if e in seen:
             continue
-        if past(deadline):
-            raise budget_exceeded(f"count_homomorphisms did not finish within max_seconds="
-                                  f"{max_seconds}", None, f"max_seconds={max_seconds}")
         cls = set()
         centralizer = []
         for g in elems:
