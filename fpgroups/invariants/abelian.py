@@ -20,7 +20,7 @@ from .._runner import OutOfBudget, budget_exceeded, deadline_after, past
 from ..errors import InvalidPresentationError
 from ..presentation import Presentation
 
-__all__ = ['abelian_invariants', 'smith_normal_form', 'relation_matrix']
+__all__ = ['abelian_invariants', 'smith_normal_form', 'relation_matrix', 'abelianization_map']
 
 
 def _require_presentation(P, what: str) -> None:
@@ -61,10 +61,30 @@ def smith_normal_form(M: Sequence[Sequence[int]], n_columns: int | None = None, 
                               f"{max_seconds}", None, f"max_seconds={max_seconds}") from None
 
 
-def _smith(M: Sequence[Sequence[int]], deadline: float | None) -> list[int]:
-    """Return the Smith diagonal; raise :class:`OutOfBudget` when ``deadline`` passes."""
+def _smith(M: Sequence[Sequence[int]], deadline: float | None,
+           V: list[list[int]] | None = None) -> list[int]:
+    """Return the Smith diagonal; raise :class:`OutOfBudget` when ``deadline`` passes.
+
+    With ``V`` (a square matrix, one row per column of ``M``, usually the identity) every
+    column operation is applied to ``V`` too, so that on return ``U M V = D`` for some
+    unimodular ``U``: row ``j`` of ``V`` is then the image of generator ``j`` in
+    ``Z/d1 x ... x Z/dk x Z^(n-k)`` (:func:`abelianization_map`).
+    """
     A = [list(row) for row in M if any(row)]
     diag: list[int] = []
+
+    def swap_columns(a: int, b: int) -> None:
+        if V is not None:
+            c = len(diag)
+            for row in V:
+                row[c + a], row[c + b] = row[c + b], row[c + a]
+
+    def subtract_column(j: int, q: int) -> None:   # column j -= q * column 0
+        if V is not None:
+            c = len(diag)
+            for row in V:
+                row[c + j] -= q * row[c]
+
     while A:
         if past(deadline):
             raise OutOfBudget("time")
@@ -73,6 +93,7 @@ def _smith(M: Sequence[Sequence[int]], deadline: float | None) -> list[int]:
         A[0], A[i] = A[i], A[0]
         for row in A:
             row[0], row[j] = row[j], row[0]
+        swap_columns(0, j)
         p = A[0][0]
         done = True
         for i in range(1, len(A)):  # clear the column
@@ -88,6 +109,7 @@ def _smith(M: Sequence[Sequence[int]], deadline: float | None) -> list[int]:
             if q:
                 for row in A:
                     row[j] -= q * row[0]
+                subtract_column(j, q)
             if A[0][j]:
                 done = False
         if not done:
@@ -99,6 +121,51 @@ def _smith(M: Sequence[Sequence[int]], deadline: float | None) -> list[int]:
         diag.append(abs(p))
         A = [row[1:] for row in A[1:] if any(row[1:])]
     return diag
+
+
+def abelianization_map(P: Presentation, *, max_seconds: float | None = None
+                       ) -> tuple[tuple[int, ...], tuple[tuple[int, ...], ...]]:
+    """Return the map of ``P`` onto its abelianization ``Z/d1 x ... x Z/dk x Z^r``.
+
+    From the Smith normal form ``U M V = D`` of the relation matrix ``M``: generator ``j``
+    goes to row ``j`` of ``V``, read modulo ``d_i`` in the torsion coordinates (those with
+    ``d_i = 1`` are dropped). The kernel is exactly the span of the relators' exponent
+    vectors, so two words have equal images iff they are equal in the abelianization.
+
+    Returns
+    -------
+    moduli : tuple of int
+        The torsion invariant factors ``d_i > 1`` (``d1 | d2 | ...``), then one ``0`` per
+        free coordinate.
+    images : tuple of tuple of int
+        One vector (``len(moduli)`` entries, each in ``0..d_i-1`` where ``d_i > 0``) per
+        generator.
+
+    Raises
+    ------
+    BudgetExceededError
+        When ``max_seconds`` runs out.
+
+    Examples
+    --------
+    >>> import fpgroups as fg
+    >>> abelianization_map(fg.Presentation.parse("<a, b | a^2 b^-2>"))
+    ((2, 0), ((1, 1), (0, 1)))
+    """
+    _require_presentation(P, "abelianization_map")
+    n = P.n_generators
+    V = [[int(i == j) for j in range(n)] for i in range(n)]
+    try:
+        diag = _smith(relation_matrix(P), deadline_after(max_seconds), V)
+    except OutOfBudget:
+        raise budget_exceeded(f"abelianization_map did not finish within max_seconds="
+                              f"{max_seconds}", None, f"max_seconds={max_seconds}") from None
+    keep = [i for i, d in enumerate(diag) if d > 1] + list(range(len(diag), n))
+    moduli = tuple(diag[i] if i < len(diag) else 0 for i in keep)
+    images = tuple(tuple(V[j][i] % m if m else V[j][i] for i, m in zip(keep, moduli,
+                                                                         strict=True))
+                   for j in range(n))
+    return moduli, images
 
 
 def abelian_invariants(P: Presentation, primary: bool = True, *,
