@@ -48,6 +48,10 @@ from .dehn import DehnSearch, DehnSolver, check_dehn, small_cancellation
 from .recognition import Recognition, RecognitionSearch, recognize
 # 6: the front door
 from .front_door import word_problem
+# separation certificates (issue 14.1): answers with evidence (layer 3), quotients (layer 4)
+from .solvers import Decision
+from .invariants import (QuotientFamily, SeparatingQuotient, Separator, abelianization_map,
+                         quotient_family, separate)
 
 try:
     __version__ = _version("fpgroups")
@@ -76,4 +80,7 @@ __all__ = [
     "recognize", "Recognition", "word_problem",
     # the runners (fpgroups._runner.Runner: run_for, run_until, finished, stopped_by)
     "Runner", "OrderingRace", "DehnSearch", "RecognitionSearch",
+    # separation certificates (issue 14.1)
+    "Decision", "SeparatingQuotient", "QuotientFamily", "Separator", "separate",
+    "quotient_family", "abelianization_map",
 ]

@@ -17,6 +17,18 @@ The methods are tried in the order of :data:`METHODS` (a registry of named build
 4. ``dehn-incomplete``: Dehn's algorithm with ``complete=None`` and an
    :class:`~fpgroups.solvers.IncompleteSolverWarning`.
 
+**Three-valued answers.** Every solver returned answers ``is_identity(w)`` and
+``equal(u, v)`` with True only on a proof of equality (a reduction to the empty word, or
+equal canonical normal forms), False only on a proof of difference (a complete solver's
+verdict, or a separating quotient), and None only when neither is found within the
+budget. A solver that is not complete gets a separation oracle
+(:class:`~fpgroups.invariants.separation.Separator`, ``separation=True``): when its own
+method leaves an answer open it looks for a homomorphism to an abelian or finite group
+that separates the words (the abelianization, then S3..S7; the quotients found are cached
+per presentation), and answers False with that certificate (``solver.decide(u, v)``
+returns it, ``solver.decided(u, v)`` tells whether an answer carries one). Its
+``complete`` stays what it is.
+
 **One budget.** ``budget`` seconds are one deadline for the whole call, passed to every
 method: Tietze simplification gets a fifth of it in steps (:data:`SIMPLIFY_STEPS_PER_SECOND`,
 once, shared by the methods), recognition (at most 4 generators, bounded by its node bound)
@@ -61,6 +73,7 @@ from .dehn import DehnSolver, check_dehn
 from .errors import BudgetExceededError, FPGroupsError, SolverError
 from .homomorphism import set_default_decider
 from .invariants import abelian_invariants
+from .invariants.separation import DEFAULT_NODES, Separator
 from .presentation import Presentation
 from .recognition import recognize as _recognize
 from .rewriting import RewritingSolver
@@ -80,12 +93,12 @@ from .solvers import (
 from .tietze import simplify as _simplify
 
 __all__ = ["word_problem", "METHODS", "clear_cache", "KB_STEPS_PER_SECOND",
-           "SIMPLIFY_STEPS_PER_SECOND"]
+           "SIMPLIFY_STEPS_PER_SECOND", "SEPARATION_SECONDS", "SEPARATION_NODES"]
 
 
 def word_problem(P: Presentation, budget: float = 2.0, *, processes: int = 1,
                  simplify: bool = True, cache: bool = True, recognize: bool = True,
-                 **options) -> Solver:
+                 separation: bool = True, **options) -> Solver:
     """Return the best proven word-problem solver available for ``P`` (the front door).
 
     1. No relators: free reduction (:class:`FreeSolver`).
@@ -107,6 +120,12 @@ def word_problem(P: Presentation, budget: float = 2.0, *, processes: int = 1,
     Words given to and returned by the solver are in P's own generators. Solvers proven
     complete are cached per presentation.
 
+    The answers are three-valued: ``is_identity``/``equal`` return True with a proof of
+    equality, False with a proof of difference (a complete solver's, or a separating
+    quotient found by the oracle attached to every solver that is not complete), None
+    only when neither is found within the oracle's budget (:data:`SEPARATION_SECONDS`,
+    :data:`SEPARATION_NODES` per answer). ``solver.decide(u, v)`` gives the certificate.
+
     Parameters
     ----------
     P : Presentation
@@ -123,6 +142,9 @@ def word_problem(P: Presentation, budget: float = 2.0, *, processes: int = 1,
         Reuse a cached complete solver for an equal presentation (default True).
     recognize : bool
         Try the standard-form solver of a recognized ``Z^m x F_k`` first (default True).
+    separation : bool
+        Attach a separation oracle to a solver that is not complete (default True), so
+        that it answers False with a separating quotient where one is found.
 
     Raises
     ------
@@ -165,6 +187,8 @@ def word_problem(P: Presentation, budget: float = 2.0, *, processes: int = 1,
         solver = build(P, budget=budget, processes=processes, simplify=simplify,
                        deadline=deadline, shared=shared, **options)
         if solver is not None:
+            if separation and solver.complete is not True:
+                solver.with_separation(Separator(P, SEPARATION_SECONDS, SEPARATION_NODES))
             solver._frozen()
             if cache and solver.complete is True:
                 _CACHE[key] = solver
@@ -178,6 +202,11 @@ def clear_cache() -> None:
     """Forget every cached solver (the next call builds afresh)."""
     _CACHE.clear()
 
+
+#: Budget of the separation oracle per undecided answer: a wall-clock cap, and the search
+#: nodes (work: the same answer on every run) it may add to the presentation's cached
+#: family of quotients (which every later answer reuses).
+SEPARATION_SECONDS, SEPARATION_NODES = 1.0, DEFAULT_NODES
 
 #: Knuth-Bendix steps per second of ``budget`` that the front door's ordering search may
 #: take (a work bound, so the answer does not depend on the machine's load; a machine slower

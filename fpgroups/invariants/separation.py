@@ -54,7 +54,7 @@ from ..words import Word
 from .abelian import _require_presentation, abelianization_map
 from .quotients import _closure, _inv, homomorphism_search, permutation_group
 
-__all__ = ["SeparatingQuotient", "QuotientFamily", "separate", "quotient_family",
+__all__ = ["SeparatingQuotient", "QuotientFamily", "Separator", "separate", "quotient_family",
            "SOURCES", "MAX_MEMBERS", "MAX_FAMILY_NODES"]
 
 #: The permutation groups searched, cheapest first (a homomorphism to a subgroup of S_n,
@@ -264,6 +264,31 @@ def separate(P: Presentation, u: WordInput, v: WordInput = (), *,
     if uw == vw:
         return None
     return quotient_family(P).separate(uw, vw, max_seconds=max_seconds, max_nodes=max_nodes)
+
+
+@dataclass(frozen=True)
+class Separator:
+    """A separation oracle for solvers: ``separator(u, v)`` is :func:`separate` with a budget.
+
+    The front door attaches one to every solver it hands out that is not complete
+    (:attr:`fpgroups.Solver.separation`); it is a value (it pickles with the solver).
+
+    Examples
+    --------
+    >>> import fpgroups as fg
+    >>> P = fg.examples.get("figure_eight").presentation
+    >>> Separator(P)(P.word("a"), P.word("")).target
+    'Z'
+    """
+
+    presentation: Presentation = field(repr=False)
+    max_seconds: float | None = 1.0
+    max_nodes: int | None = DEFAULT_NODES
+
+    def __call__(self, u: Word, v: Word) -> SeparatingQuotient | None:
+        """Return a certificate separating the words ``u`` and ``v``, or None."""
+        return separate(self.presentation, u, v, max_seconds=self.max_seconds,
+                        max_nodes=self.max_nodes)
 
 
 def quotient_family(P: Presentation) -> QuotientFamily:

@@ -7,8 +7,8 @@ it live with their families (:class:`~fpgroups.rewriting.RewritingSolver`,
 one.
 """
 
-from .base import FreeSolver, IncompleteSolverWarning, IsomorphicSolver, Solver
+from .base import Decision, FreeSolver, IncompleteSolverWarning, IsomorphicSolver, Solver
 from .direct_product import DirectProductSolver, direct_product_presentation
 
-__all__ = ["Solver", "FreeSolver", "IsomorphicSolver", "IncompleteSolverWarning",
+__all__ = ["Solver", "Decision", "FreeSolver", "IsomorphicSolver", "IncompleteSolverWarning",
            "DirectProductSolver", "direct_product_presentation"]

@@ -11,6 +11,19 @@ much its answers are worth:
 - ``method``: the algorithm ('free', 'dehn', 'knuth-bendix', ...).
 - ``certificate``: the evidence for ``complete`` (a theorem's name, a confluent system...).
 
+**Three-valued answers.** ``is_identity(w)`` and ``equal(u, v)`` return True only with a
+proof that the words are equal (the solver reduced ``u v^-1`` to the empty word by
+relator applications, or compared canonical normal forms of a complete solver); False
+only with a proof that they differ: a complete canonical solver's answer, or a
+*separating quotient* (a homomorphism to an abelian or finite group that sends the two
+words to different elements, :class:`fpgroups.SeparatingQuotient`), which any solver
+handed out by the front door looks for when its own method cannot decide, within the
+budget of its ``separation`` oracle; and None only when neither was found.
+``decide(u, v)`` returns the answer with its evidence (a :class:`Decision`), and
+``decided(u, v)`` tells whether the answer carries a certificate. ``complete`` stays the
+solver's own claim: an incomplete solver with a separation oracle answers False where a
+certificate is found, and None elsewhere.
+
 The front door :func:`word_problem` tries, in order: free reduction; Knuth-Bendix under an
 ordering search on the Tietze-simplified presentation, on P itself and on the simplified
 one with a generator added (:class:`RewritingSolver`, through an :class:`IsomorphicSolver`
@@ -30,6 +43,8 @@ Examples
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
+from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Any
 
 from ..errors import SolverError, VerificationError
@@ -37,7 +52,44 @@ from ..homomorphism import Isomorphism
 from ..presentation import Presentation, WordInput
 from ..words import Word
 
-__all__ = ['Solver', 'FreeSolver', 'IsomorphicSolver', 'IncompleteSolverWarning']
+__all__ = ['Solver', 'Decision', 'FreeSolver', 'IsomorphicSolver', 'IncompleteSolverWarning']
+
+
+@dataclass(frozen=True)
+class Decision:
+    """An answer to ``u == v`` with its evidence.
+
+    Attributes
+    ----------
+    value : bool or None
+        True: proven equal; False: proven different; None: not decided.
+    certificate : Any
+        For True, how it was proven (``'reduced to the empty word by <method>'``, or
+        ``'equal normal forms of <method>'``); for False, either the complete solver's
+        ``certificate`` (``by`` is its method) or a :class:`fpgroups.SeparatingQuotient`
+        (``by`` is ``'separation'``; re-check it with its ``verify()``); None for None.
+    by : str
+        What decided: the solver's method, ``'separation'``, or ``''`` (undecided).
+    """
+
+    value: bool | None
+    certificate: Any = None
+    by: str = ""
+
+    def describe(self) -> str:
+        """Return one line: the value and the kind of its certificate."""
+        if self.value is None:
+            return "None (neither a proof of equality nor a separating quotient was found)"
+        if self.by == "separation":
+            return f"{self.value} ({self.certificate.describe()})"
+        if self.value:
+            return f"True ({self.certificate})"
+        return f"False (decided by the complete solver {self.by!r})"
+
+
+#: A separation oracle: ``(u, v) -> certificate or None`` for two words of the solver's
+#: presentation (the front door attaches one; see :meth:`Solver.decide`).
+SeparationOracle = Callable[[Word, Word], Any]
 
 
 class Solver(ABC):
@@ -45,11 +97,20 @@ class Solver(ABC):
 
     Subclasses implement :meth:`_reduce` (a word to a representative of its element)
     and set the class or instance attributes ``canonical``, ``complete``, ``method``.
+
+    ``is_identity`` and ``equal`` are three-valued (see the module docstring): True with a
+    proof of equality, False with a proof of difference (a complete solver, or a
+    separating quotient from the ``separation`` oracle that the front door attaches),
+    None when neither is found. ``decide`` returns the evidence with the answer.
     """
 
     canonical: bool = False
     complete: bool | None = None
     method: str = ""
+    #: ``(u, v) -> certificate or None``: looks for a quotient separating two words
+    #: (set by the front door, layer 6, before it freezes the solver: this layer does
+    #: not import the invariants that find them).
+    separation: SeparationOracle | None = None
 
     _is_frozen: bool = False
 
@@ -86,19 +147,69 @@ class Solver(ABC):
         """Return a representative of the element of ``w`` (canonical when ``self.canonical``)."""
         return self._reduce(self.presentation.word(w))
 
+    def with_separation(self, oracle: SeparationOracle | None) -> Solver:
+        """Attach a separation oracle (before freezing); returns ``self``.
+
+        Raises
+        ------
+        AttributeError
+            If the solver is frozen.
+        """
+        self.separation = oracle
+        return self
+
+    def decide(self, u: WordInput, v: WordInput = ()) -> Decision:
+        """Decide ``u == v`` (``v`` defaults to the empty word) and return the evidence.
+
+        The solver's own method first (True with its reduction; False when complete), then,
+        when that leaves the answer open, the separation oracle (False with a separating
+        quotient); else ``Decision(None)``.
+
+        Examples
+        --------
+        >>> import fpgroups as fg
+        >>> s = fg.word_problem(fg.examples.get("figure_eight").presentation)
+        >>> s.complete is True, s.decide("a").describe()
+        (False, 'False (separated by the abelianization Z)')
+        """
+        P = self.presentation
+        uw, vw = P.word(u), P.word(v)
+        value = self._equal(uw, vw)
+        if value is True:
+            how = "equal normal forms of" if self.canonical and self.complete is True \
+                else "reduced to the empty word by"
+            return Decision(True, f"{how} {self.method!r}", self.method)
+        if value is False:
+            return Decision(False, self.certificate, self.method)
+        if self.separation is not None:
+            found = self.separation(uw, vw)
+            if found is not None:
+                return Decision(False, found, "separation")
+        return Decision(None)
+
+    def decided(self, u: WordInput, v: WordInput = ()) -> bool:
+        """Tell whether ``u == v`` gets an answer that carries a certificate (not None)."""
+        return self.decide(u, v).value is not None
+
     def is_identity(self, w: WordInput) -> bool | None:
         """Return True if ``w`` is proven trivial; False only if proven nontrivial; else None."""
-        if not self.normal_form(w):
-            return True
-        return False if self.complete is True else None
+        return self.decide(w).value
 
     def equal(self, u: WordInput, v: WordInput) -> bool | None:
         """Return True if proven ``u == v``; False only if proven ``u != v``; else None."""
-        P = self.presentation
-        uw, vw = P.word(u), P.word(v)
+        return self.decide(u, v).value
+
+    def _equal(self, uw: Word, vw: Word) -> bool | None:
+        """The solver's own answer to ``uw == vw`` (no separation oracle)."""
         if self.canonical and self.complete is True:
             return self._reduce(uw) == self._reduce(vw)
-        return self.is_identity(uw * vw.inverse())
+        return self._identity(uw * vw.inverse())
+
+    def _identity(self, word: Word) -> bool | None:
+        """The solver's own answer to ``word == 1``: True when it reduces to the empty word."""
+        if not self._reduce(word):
+            return True
+        return False if self.complete is True else None
 
     def __repr__(self) -> str:
         return (f"<{type(self).__name__} method={self.method!r} canonical={self.canonical} "
@@ -194,9 +305,9 @@ class IsomorphicSolver(Solver):
     def _reduce(self, word: Word) -> Word:
         return self.isomorphism.inverse(self.inner._reduce(self.isomorphism(word)))
 
-    def is_identity(self, w: WordInput) -> bool | None:
-        """Return the inner solver's answer for the image of ``w`` in ``Q``."""
-        return self.inner.is_identity(self.isomorphism(self.presentation.word(w)))
+    def _identity(self, word: Word) -> bool | None:
+        """The inner solver's own answer for the image of ``word`` in ``Q``."""
+        return self.inner._identity(self.isomorphism(word))
 
 
 class IncompleteSolverWarning(UserWarning):

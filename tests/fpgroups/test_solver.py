@@ -122,13 +122,20 @@ def test_robots3_agrees_with_the_isomorphism_to_z_x_f2(solvers, robots_recogniti
 
 
 # -- fallbacks and bad input ---------------------------------------------------------------
-def test_incomplete_fallback_warns_and_never_says_false():
+def test_incomplete_fallback_warns_and_says_false_only_with_a_certificate():
     P = examples.get("B4").presentation
     with pytest.warns(IncompleteSolverWarning):
         s = word_problem(P, budget=0.05, cache=False)
     assert s.method == "dehn" and s.complete is None and not s.canonical
-    assert s.is_identity("s1") is None
+    # s1 is nontrivial: its image in the abelianization Z proves it (issue 14.1)
+    decision = s.decide("s1")
+    assert s.is_identity("s1") is False and decision.by == "separation"
+    assert decision.certificate.verify() and decision.certificate.target == "Z"
     assert s.is_identity("s1 s3 s1^-1 s3^-1") is True
+    with pytest.warns(IncompleteSolverWarning):
+        bare = word_problem(P, budget=0.05, cache=False, separation=False)
+    assert bare.separation is None and bare.is_identity("s1") is None
+    assert not bare.decided("s1") and s.decided("s1")
 
 
 def test_hyperbolic_surface_without_rewriting_gets_complete_dehn(monkeypatch):
@@ -238,7 +245,11 @@ def test_cached_hypothesis_solver_does_not_answer_calls_without_the_hypothesis(m
     # issue 13.7a: the caller's hypothesis is recorded, never reported as completeness
     assert s.complete is None and s.certificate is None
     assert "a claim nobody proved" in s.hypothesis
-    assert s.is_identity("a") is None
+    # the hypothesis never makes a False: one comes only with a separating quotient (a is
+    # nontrivial in the abelianization Z/2 x Z)
+    decision = s.decide("a")
+    assert decision.value is False and decision.by == "separation"
+    assert decision.certificate.verify()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         plain = fg.word_problem(P, budget=0.1)
