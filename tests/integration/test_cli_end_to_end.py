@@ -11,8 +11,8 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-FPGROUPS_COMMANDS = ["convert", "demo", "dehn-check", "dehn-sweep", "identify", "invariants",
-                     "kb", "simplify"]
+FPGROUPS_COMMANDS = ["convert", "demo", "dehn-check", "dehn-sweep", "equal", "identify",
+                     "invariants", "kb", "simplify"]
 
 
 def run(*args, check_rc: int | None = 0):
