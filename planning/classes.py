@@ -31,6 +31,7 @@ from collections.abc import Callable
 
 import numpy as np
 
+import fpgroups as fg
 from fpgroups import Word
 from fpgroups.solvers.base import Solver
 
@@ -50,20 +51,12 @@ def abelian_key_matrix(presentation) -> np.ndarray:
     >>> abelian_key_matrix(fg.Presentation.parse("<a, b | a b a^-1 b^-1 a>")).tolist()
     [[0, 1]]
     """
-    # a base dependency, imported here (as in fpgroups.invariants): it takes longer to
-    # import than the rest of planning, and only this function needs it
-    import sympy
-    n = presentation.n_generators
-    rel = [list(r.exponent_sums(n)) for r in presentation.relators]
-    rel = [row for row in rel if any(row)]
-    if not rel:
-        return np.eye(n, dtype=np.int64)
-    basis = sympy.Matrix(rel).nullspace()
-    rows = []
-    for v in basis:
-        den = sympy.ilcm(*[sympy.fraction(x)[1] for x in v]) if len(v) else 1
-        rows.append([int(x * den) for x in v])
-    return np.array(rows, dtype=np.int64).reshape(len(rows), n)
+    # the free coordinates of the Smith-form map onto the abelianization (integer
+    # arithmetic of our own: no sympy import, which took longer than a whole search)
+    moduli, images = fg.abelianization_map(presentation)
+    free = [i for i, m in enumerate(moduli) if m == 0]
+    rows = [[images[g][i] for g in range(presentation.n_generators)] for i in free]
+    return np.array(rows, dtype=np.int64).reshape(len(rows), presentation.n_generators)
 
 
 class ClassTable:

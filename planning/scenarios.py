@@ -4,6 +4,9 @@
   5 classes between two points (or, with ``loops=True``, the shortest loops at a point).
 - :func:`tori`: Figure 4(d): two unlinked solid tori in R^3 on a 26-connected grid,
   4 classes.
+- :func:`figure_eight`: the figure-eight knot complement on a 40^3 grid, 5 classes; no
+  confluent rewriting system is known, so classes are told apart by separating quotients
+  (the abelianization, homomorphisms to S4, ...: issue 14.4).
 - :func:`robots3`: Figure 6: three point robots on a 7x7 4-connected grid (joint
   degree up to 124), trading places, 5 classes; the group is Z x F2, decided by the
   front door's confluent rewriting system through its tracked isomorphism.
@@ -39,6 +42,7 @@ if TYPE_CHECKING:
     from topo.space import Space
 
 __all__ = ["Scenario", "planar", "tori", "robots3", "trefoil", "hopf", "torus_knot_genus2",
+           "figure_eight",
            "SCENARIOS", "get", "ROBOTS3_PAPER_WORDS"]
 
 
@@ -166,6 +170,19 @@ def hopf(resolution: int = 100) -> Scenario:
                           [c - [1.0, 0.0, 0.0] for c in kc.hopf()], 0.35, resolution, 5)
 
 
+def figure_eight(resolution: int = 40) -> Scenario:
+    """The figure-eight knot complement on a resolution^3 26-connected grid, 5 classes.
+
+    The front door finds no confluent rewriting system for its Dehn presentation, so the
+    solver is Dehn's algorithm (``complete=None``): it proves words equal, and the
+    separation oracle it carries proves classes different (the abelianization Z, then
+    homomorphisms onto A4 in S4 and to S5). All five classes come back proven distinct
+    (``distinct=True``; before separation certificates, two had ``distinct=None``).
+    """
+    return _knot_scenario("figure-eight", "figure-eight knot complement, cubical grid",
+                          kc.figure_eight(), 0.35, resolution, 5)
+
+
 def torus_knot_genus2(resolution: int = 40) -> Scenario:
     """Figure 7(c): the (3,8) torus knot threading one hole of a genus-2 handlebody.
 
@@ -180,14 +197,14 @@ def torus_knot_genus2(resolution: int = 40) -> Scenario:
 
 SCENARIOS = {"planar": planar, "planar-loops": lambda: planar(loops=True), "tori": tori,
              "robots3": robots3, "trefoil": trefoil, "hopf": hopf,
-             "torus-knot": torus_knot_genus2}
+             "torus-knot": torus_knot_genus2, "figure-eight": figure_eight}
 
 
 def get(name: str) -> Scenario:
     """Return a scenario by name.
 
     The name is a key of :data:`SCENARIOS`: ``planar``, ``planar-loops``, ``tori``,
-    ``robots3``, ``trefoil``, ``hopf``, ``torus-knot``.
+    ``robots3``, ``trefoil``, ``hopf``, ``torus-knot``, ``figure-eight``.
 
     Raises
     ------

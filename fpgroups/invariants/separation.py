@@ -65,8 +65,8 @@ SOURCES: tuple[str, ...] = ("S3", "S4", "S5", "S6", "S7")
 MAX_MEMBERS = 2_000
 
 #: Most search nodes spent per presentation over all calls (then the family is final):
-#: a 3-generator group has about 380 million nodes into S7.
-MAX_FAMILY_NODES = 5_000_000
+#: a 3-generator group has about 380 million nodes into S7 (15,000 to 60,000 a second).
+MAX_FAMILY_NODES = 2_000_000
 
 #: Tietze simplification steps before the search (once per presentation).
 SIMPLIFY_STEPS = 200_000
