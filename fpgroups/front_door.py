@@ -410,8 +410,10 @@ def _brief(P: Presentation) -> str:
 def _dehn_incomplete(P: Presentation, **options) -> Solver | None:
     """Return the last resort: Dehn's algorithm, not known to be complete (with a warning)."""
     warnings.warn(f"no complete word-problem solver was found for {_brief(P)}: Dehn's algorithm "
-                  "answers True when it proves a word trivial and None otherwise "
-                  "(complete=None)", IncompleteSolverWarning, stacklevel=3)
+                  "answers True when it proves a word trivial, False when a separating "
+                  "quotient proves it nontrivial (the front door's separation oracle), "
+                  "and None otherwise (complete=None)", IncompleteSolverWarning,
+                  stacklevel=3)
     return _shared_of(P, options).dehn()
 
 

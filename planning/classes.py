@@ -12,7 +12,10 @@ arc label``. How identity is decided depends on what the solver proves:
   proven distinct elements.
 - ``'unproven'`` (incomplete solver): as 'bucketed', but ``equal`` may answer None
   ("not shown"); two ids are then *not proven* distinct, and :meth:`proven_distinct`
-  says so for that pair. Never silently merged, never silently claimed distinct.
+  says so for that pair. Never silently merged, never silently claimed distinct. A
+  solver from the front door carries a separation oracle: its ``equal`` answers False
+  with a separating quotient (a homomorphism to a finite or abelian group) wherever it
+  finds one, so most pairs are proven distinct even here.
 
 Examples
 --------

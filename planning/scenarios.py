@@ -171,7 +171,7 @@ def hopf(resolution: int = 100) -> Scenario:
 
 
 def figure_eight(resolution: int = 40) -> Scenario:
-    """The figure-eight knot complement on a resolution^3 26-connected grid, 5 classes.
+    """Return the figure-eight knot complement on a resolution^3 26-connected grid, 5 classes.
 
     The front door finds no confluent rewriting system for its Dehn presentation, so the
     solver is Dehn's algorithm (``complete=None``): it proves words equal, and the

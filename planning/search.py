@@ -175,9 +175,13 @@ def iter_homotopy_classes(graph, start, goal, space: Space, *, solver: fg.Solver
     Parameters
     ----------
     solver : fpgroups.Solver, optional
-        Decides class identity; default ``fg.word_problem(space.presentation)``. With an
-        incomplete solver a :class:`ClassesMayRepeatWarning` is issued and paths carry
-        ``distinct=None`` where not proven.
+        Decides class identity; default ``fg.word_problem(space.presentation)``. Classes
+        are merged only on a proof of equality and reported ``distinct=True`` on a proof
+        of difference: a complete solver's, or, for an incomplete one, a separating
+        quotient from its ``separation`` oracle (the front door attaches one). Where
+        neither is found paths carry ``distinct=None`` and a
+        :class:`ClassesMayRepeatWarning` is issued (at the start for an incomplete
+        solver without an oracle, else at the first such path).
     heuristic : 'auto', 'euclidean', 'manhattan', None, or callable(vertices) -> costs
         A* heuristic; 'auto' uses the graph's metric; None is plain Dijkstra. A callable
         must be consistent (a lower bound satisfying the triangle inequality).
@@ -269,7 +273,10 @@ def _search(graph, s, g, space, solver, heuristic, target, max_cost,
                                 f"{solver.presentation.n_generators} generators, the space's "
                                 f"{space.presentation.n_generators}", solver.presentation)
     classes = ClassTable(solver)
-    if classes.mode == "unproven":
+    # an incomplete solver with a separation oracle (the front door's) proves most classes
+    # distinct: warn only when a returned path is not proven distinct
+    warn_late = classes.mode == "unproven" and solver.separation is not None
+    if classes.mode == "unproven" and not warn_late:
         warnings.warn(f"solver {solver.method!r} is not known to be complete: returned "
                       "classes may repeat (see HomotopyPath.distinct)",
                       ClassesMayRepeatWarning, stacklevel=3)
@@ -297,6 +304,12 @@ def _search(graph, s, g, space, solver, heuristic, target, max_cost,
         path = _make_path(graph, lgraph, classes, solver, nodes, cost, c, ids)
         ids.append(c)
         found.append(path)
+        if warn_late and path.distinct is None:
+            warn_late = False
+            warnings.warn(f"path {len(found)} is not proven distinct from an earlier one "
+                          f"(solver {solver.method!r} is not complete and no separating "
+                          "quotient was found): classes may repeat (see "
+                          "HomotopyPath.distinct)", ClassesMayRepeatWarning, stacklevel=3)
         yield path
         if target_id is not None:
             return

@@ -148,6 +148,12 @@ class DehnSolver(Solver):
     hypothesis : str or None
         The caller's unproven hypothesis, recorded (never reported as ``complete``).
 
+    Notes
+    -----
+    ``is_identity(w)`` is True when Dehn's algorithm reduces ``w`` to the empty word;
+    False only when the solver is complete, or when a separation oracle (attached by the
+    front door) finds a quotient in which ``w`` is nontrivial; None otherwise.
+
     Examples
     --------
     >>> import fpgroups as fg
@@ -259,13 +265,6 @@ class DehnSolver(Solver):
         if not trace:
             return core
         return DehnReduction(word, core, conj, tuple(steps), proof, self.presentation)
-
-    def is_identity(self, w: WordInput) -> bool | None:
-        """Return True if Dehn reduces ``w`` to the empty word, else False or None.
-
-        False only when the solver is complete; otherwise None.
-        """
-        return super().is_identity(w)
 
     def long_subword(self, w: WordInput) -> tuple[int, int] | None:
         """``(start, length)`` of a more-than-half relator subword of ``w``, or None.

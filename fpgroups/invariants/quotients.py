@@ -197,7 +197,7 @@ def homomorphism_search(P: Presentation, elems: list[tuple[int, ...]]
 
 
 def _least_among_conjugates(images, centralizer, inverse) -> bool:
-    """Is ``images`` least (lexicographically, after the first) among its conjugates?"""
+    """Tell whether ``images`` is least (lexicographically, after the first) of its conjugates."""
     tail = images[1:]
     for g in centralizer:
         gi = inverse[g]

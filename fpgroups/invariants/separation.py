@@ -52,7 +52,7 @@ from ..presentation import Presentation, WordInput
 from ..tietze.simplification import simplify as _simplify
 from ..words import Word
 from .abelian import _require_presentation, abelianization_map
-from .quotients import _closure, _inv, homomorphism_search, permutation_group
+from .quotients import TICK_NODES, _closure, _inv, homomorphism_search, permutation_group
 
 __all__ = ["SeparatingQuotient", "QuotientFamily", "Separator", "separate", "quotient_family",
            "SOURCES", "MAX_MEMBERS", "MAX_FAMILY_NODES"]
@@ -345,7 +345,7 @@ class QuotientFamily:
     # -- checking words ----------------------------------------------------------------
     def separate(self, u: Word, v: Word, *, max_seconds: float | None = 1.0,
                  max_nodes: int | None = DEFAULT_NODES) -> SeparatingQuotient | None:
-        """Return a certificate separating the words ``u`` and ``v`` of the presentation, or None."""
+        """Return a certificate separating the presentation's words ``u`` and ``v``, or None."""
         deadline = None if max_seconds is None else time.monotonic() + max_seconds
         cert = self._abelian_certificate(u, v, max_seconds)
         if cert is not None:
@@ -437,12 +437,12 @@ class QuotientFamily:
                     self.exhausted = True
                     return
                 self._search = homomorphism_search(self._Q, permutation_group(self._source))
-            found = next(self._search, False)
-            if found is False:
+            found = next(self._search, _DONE)
+            if found is _DONE:
                 self._search = None
                 continue
             if found is None:
-                self.nodes += 32
+                self.nodes += TICK_NODES
                 continue
             images, _, least = found
             if not least:
@@ -503,6 +503,8 @@ def _product(xs) -> int:
         out *= x
     return out
 
+
+_DONE: Any = object()    # the end of a source's search
 
 _FAMILIES: OrderedDict[Presentation, QuotientFamily] = OrderedDict()
 _FAMILIES_SIZE = 64

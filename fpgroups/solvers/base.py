@@ -200,13 +200,23 @@ class Solver(ABC):
         return self.decide(u, v).value
 
     def _equal(self, uw: Word, vw: Word) -> bool | None:
-        """The solver's own answer to ``uw == vw`` (no separation oracle)."""
+        """Return the solver's own answer to ``uw == vw`` (no separation oracle).
+
+        A subclass that overrides the public ``equal`` keeps its answer here.
+        """
+        if type(self).equal is not Solver.equal:
+            return self.equal(uw, vw)
         if self.canonical and self.complete is True:
             return self._reduce(uw) == self._reduce(vw)
         return self._identity(uw * vw.inverse())
 
     def _identity(self, word: Word) -> bool | None:
-        """The solver's own answer to ``word == 1``: True when it reduces to the empty word."""
+        """Return the solver's own answer to ``word == 1`` (True: reduced to the empty word).
+
+        A subclass that overrides the public ``is_identity`` keeps its answer here.
+        """
+        if type(self).is_identity is not Solver.is_identity:
+            return self.is_identity(word)
         if not self._reduce(word):
             return True
         return False if self.complete is True else None
@@ -306,7 +316,7 @@ class IsomorphicSolver(Solver):
         return self.isomorphism.inverse(self.inner._reduce(self.isomorphism(word)))
 
     def _identity(self, word: Word) -> bool | None:
-        """The inner solver's own answer for the image of ``word`` in ``Q``."""
+        """Return the inner solver's own answer for the image of ``word`` in ``Q``."""
         return self.inner._identity(self.isomorphism(word))
 
 
