@@ -42,6 +42,9 @@ __all__ = [
     "TaskTimeoutError",
     "WorkerDiedError",
     "UnreachableSchedulerError",
+    # permutation groups (fpgroups.permgroups)
+    "InvalidPermutationError",
+    "GroupTooLargeError",
 ]
 
 
@@ -159,6 +162,14 @@ class UnknownGroupError(InvalidArgumentError):
 
 class UnknownExampleError(FPGroupsError, LookupError):
     """No catalogue entry (:mod:`fpgroups.examples`) has this name."""
+
+
+class InvalidPermutationError(InvalidArgumentError):
+    """A permutation is not a tuple of the points ``0..n-1`` each once, or has the wrong degree."""
+
+
+class GroupTooLargeError(InvalidArgumentError):
+    """A permutation-group computation that lists elements was asked of a group above its bound."""
 
 
 class UnreadableInputError(InvalidArgumentError):

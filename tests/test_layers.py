@@ -31,7 +31,7 @@ PACKAGES = ("fpgroups", "topo", "planning")
 LAYERS = {
     "errors": 0, "_progress": 0, "_runner": 0,
     "words": 1, "_parsing": 1, "presentation": 1, "proofs": 1,
-    "homomorphism": 2, "interop": 2, "examples": 2, "braids": 2,
+    "homomorphism": 2, "interop": 2, "examples": 2, "braids": 2, "permgroups": 2,
     "tietze": 3, "solvers": 3,
     "invariants": 4, "rewriting": 4, "dehn": 4,
     "recognition": 5,
