@@ -38,8 +38,12 @@ from ..presentation import Presentation
 from ..tietze.moves import add_generator, eliminate_generator, relabel, replace_relator
 from ..tietze.simplification import simplify
 from ..words import Word
+from .finite import recognize_finite
 
 __all__ = ["recognize", "Recognition", "RecognitionSearch"]
+
+#: The share of ``recognize``'s budget given to naming a finite group first.
+FINITE_SHARE = 0.5
 
 
 @dataclass(frozen=True)
@@ -107,6 +111,14 @@ def recognize(P: Presentation, depth: int = 3, beam: int = 12, max_nodes: int = 
     'Z/2 * Z/3'
     """
     deadline_after(max_seconds)     # a bad budget is refused before any work
+    if isinstance(P, Presentation) and P.relators:
+        # a finite group, proven so by a complete solver, is named from its regular
+        # representation (fpgroups.recognition.finite); None for infinite H1 at once
+        share = None if max_seconds is None else max_seconds * FINITE_SHARE
+        found = recognize_finite(P, max_seconds=share)
+        if found is not None:
+            return Recognition(found.name, found.standard, found.iso, found.abelian_invariants,
+                               found.reason, found)
     search = RecognitionSearch(P, depth, beam, max_nodes)
     search.run(max_seconds=max_seconds)
     if search.result is None:       # stopped by the budget

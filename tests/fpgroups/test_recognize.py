@@ -97,9 +97,9 @@ def test_recognition_survives_random_tietze_moves(data):
         assert r.iso.verify().proven
 
 
-# groups that are not in a recognized family, or that the search does not reach
-NOT_RECOGNIZED = ["heisenberg", "klein_bottle", "BS12", "S3", "Q8", "A5", "S4", "D10",
-                  "triangle_237", "figure_eight"]
+# groups that are not in a recognized family, or that the search does not reach (the
+# finite groups S3, Q8, A5, S4, D10 are named now: tests/fpgroups/test_recognize_finite.py)
+NOT_RECOGNIZED = ["heisenberg", "klein_bottle", "BS12", "triangle_237", "figure_eight"]
 
 
 @pytest.mark.parametrize("name", NOT_RECOGNIZED)
@@ -121,7 +121,7 @@ def test_catalogue_names_agree_with_facts():
 
 
 def test_invariants_rule_out_names():
-    r = fg.recognize(examples.get("Q8").presentation, depth=1)
+    r = fg.recognize(examples.get("triangle_245").presentation, depth=1, max_seconds=4.0)
     assert "rules out nontrivial free groups" in r.reason
     assert "torus-knot groups" in r.reason
 
@@ -150,8 +150,10 @@ def test_identify_command(capsys):
     assert main(["identify", examples.ROBOTS3]) == 0
     out = capsys.readouterr().out
     assert "Z x F2" in out and "backward: a -> a c d, p -> c, q -> d" in out
-    assert main(["identify", "--json", "<a, b | a^2, b^3, (a b)^5>"]) == 0
+    assert main(["identify", "--json", "<a, b | a^2, b^3, (a b)^7>"]) == 0
     assert '"recognized": false' in capsys.readouterr().out
+    assert main(["identify", "--json", "<a, b | a^2, b^3, (a b)^5>"]) == 0
+    assert '"name": "A5"' in capsys.readouterr().out
     assert main(["identify", "<a, b | a c>"]) == 2
 
 

@@ -1,0 +1,433 @@
+"""Name finite groups, with a verified isomorphism to a standard presentation.
+
+The route (issue 16, parts 5 and 6):
+
+1. Simplify ``P`` to ``Q`` by Tietze moves (isomorphism kept). If ``H1`` has a free
+   part the group is infinite and nothing is tried here.
+2. Prove ``Q`` finite and build its **regular representation**: a complete rewriting
+   system (Knuth–Bendix) whose irreducible words are the elements; each generator acts on
+   them by right multiplication. The order ``N`` is then a theorem, and so is every
+   answer of the solver the system gives.
+3. Compute invariants of the group: ``N``, the number of elements of each order, the
+   order of the centre and of the abelianization ``G/G'``; list the standard groups of
+   order ``N`` (:mod:`fpgroups.permgroups.standard`: cyclic, dihedral, generalized
+   quaternion, S_n, A_n, PSL(2, p), direct products) whose invariants agree.
+4. For each candidate ``S``, search permutations ``h_1..h_k`` of ``S``'s permutation group,
+   one per generator of ``Q``, with the orders of Q's generators, satisfying Q's relators
+   (checked as soon as their letters are assigned) and generating ``S``. Then
+   ``q_i -> h_i`` is a homomorphism onto ``S``; as ``|Q| = N = |S|`` it is an isomorphism.
+5. Write it as an :class:`~fpgroups.homomorphism.Isomorphism` ``Q -> S``: ``q_i`` goes to
+   the Schreier–Sims word of ``h_i`` in S's standard generators, and each standard
+   generator to its Schreier–Sims word in the ``h_i``, i.e. in Q's generators. The composite
+   ``P -> Q -> S`` is verified (``verify()``) with complete solvers for P and for S; a
+   candidate with no such images is refused.
+
+A trivial or cyclic group whose order a complete solver proves is named ``'1'`` or
+``'Z/n'`` by the same route (part 6).
+
+Examples
+--------
+>>> import fpgroups as fg
+>>> r = recognize_finite(fg.Presentation.parse("<a, b | a^2, b^3, (a b)^2>"))
+>>> r.name, str(r.standard)
+('S3', '<s1, s2 | s1^2, s2^2, s1 s2 s1 s2 s1 s2>')
+>>> r.iso.verify(solver=r.solver).proven
+True
+
+References
+----------
+C. C. Sims, *Computation with Finitely Presented Groups*, Cambridge 1994 (rewriting systems
+and the regular representation); D. F. Holt, B. Eick, E. A. O'Brien, *Handbook of
+Computational Group Theory*, CRC 2005, 4.4 (Schreier–Sims) and 9.1 (homomorphisms from
+presentations: images satisfying the relators).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+from functools import lru_cache
+
+from .._runner import deadline_after
+from ..errors import (InvalidArgumentError, InvalidPresentationError, NotProvenError,
+                     SolverError, VerificationError)
+from ..homomorphism import Homomorphism, Isomorphism, VerificationRecord
+from ..invariants.abelian import abelian_invariants
+from ..permgroups.group import PermutationGroup
+from ..permgroups.permutation import Permutation, apply_word, compose, order as perm_order
+from ..permgroups.standard import (MAX_SYMMETRIC_DEGREE, PSL2_PRIMES, StandardGroup,
+                                   abelian_group, alternating_group, cyclic_group,
+                                   dihedral_group, direct_product, psl2, quaternion_group,
+                                   symmetric_group, trivial_group)
+from ..presentation import Presentation
+from ..rewriting.system import RewritingSolver, knuth_bendix
+from ..solvers.base import FreeSolver, IsomorphicSolver, Solver
+from ..tietze.simplification import simplify
+from ..words import Word
+
+__all__ = ["recognize_finite", "FiniteRecognition", "standard_candidates", "MAX_ORDER",
+           "DEFAULT_SECONDS"]
+
+#: Groups above this order are not named (the regular representation lists the elements).
+MAX_ORDER = 6000
+#: The budget of :func:`recognize_finite` when none is given (seconds).
+DEFAULT_SECONDS = 3.0
+
+
+@dataclass(frozen=True)
+class FiniteRecognition:
+    """A finite group named, with the evidence (``Recognition.verification`` in :func:`recognize`).
+
+    Attributes
+    ----------
+    name : str
+    standard : Presentation
+    iso : Isomorphism
+        ``P -> standard``, verified with ``solver``.
+    abelian_invariants : tuple
+    order : int
+        Proven by the complete solver of the presentation.
+    element_orders : dict
+        ``{k: number of elements of order k}``.
+    centre_order, abelianization_order : int
+    method : str
+        How finiteness was proven (``'knuth-bendix'``).
+    record : VerificationRecord
+        What ``iso.verify()`` checked.
+    solver : callable
+        The decider used to verify (``presentation -> Solver``), for re-verification.
+    """
+
+    name: str
+    standard: Presentation
+    iso: Isomorphism
+    abelian_invariants: tuple
+    order: int
+    element_orders: dict
+    centre_order: int
+    abelianization_order: int
+    method: str
+    record: VerificationRecord
+    solver: Callable[[Presentation], Solver | None]
+
+    @property
+    def reason(self) -> str:
+        """How the name was found, as one line."""
+        return (f"finite group of order {self.order} ({self.method}), element orders "
+                f"{self.element_orders}, centre of order {self.centre_order}, |G/G'| = "
+                f"{self.abelianization_order}; isomorphism verified: {self.record}")
+
+
+def recognize_finite(P: Presentation, *, max_seconds: float | None = DEFAULT_SECONDS,
+                     max_order: int = MAX_ORDER) -> FiniteRecognition | None:
+    """Name the finite group of ``P`` with a verified isomorphism, or return None.
+
+    Parameters
+    ----------
+    P : Presentation
+    max_seconds : float or None
+        Wall-clock budget for the whole call (None: :data:`DEFAULT_SECONDS`).
+    max_order : int
+        Groups of larger order are not named.
+
+    Returns
+    -------
+    FiniteRecognition or None
+        None when the group is not shown finite within the budget, is larger than
+        ``max_order``, or is none of the standard groups (no guess is ever returned).
+
+    Raises
+    ------
+    InvalidPresentationError, InvalidArgumentError
+        ``P`` is not a Presentation, or a bound is not a positive number.
+    """
+    if not isinstance(P, Presentation):
+        raise InvalidPresentationError(f"recognize_finite needs an fpgroups.Presentation, "
+                                       f"got {type(P).__name__}")
+    if isinstance(max_order, bool) or not isinstance(max_order, int) or max_order < 1:
+        raise InvalidArgumentError(f"max_order must be an int >= 1, got {max_order!r}")
+    deadline = deadline_after(DEFAULT_SECONDS if max_seconds is None else max_seconds)
+    return _recognize(P, deadline, max_order)
+
+
+def _left(deadline: float | None) -> float | None:
+    return None if deadline is None else max(0.0, deadline - time.monotonic())
+
+
+def _recognize(P: Presentation, deadline: float | None, max_order: int):
+    ab = abelian_invariants(P, max_seconds=_left(deadline))
+    if 0 in ab:
+        return None                     # H1 infinite: the group is infinite
+    Q, simp = simplify(P, max_seconds=_left(deadline))
+    reg = _regular_representation(Q, deadline, max_order)
+    if reg is None:
+        return None
+    gens, words, q_solver, method = reg
+    N = len(words)
+    stats = _element_orders(gens, words)
+    centre = _centre_order(gens, words)
+    ab_order = math.prod(ab)
+    p_solver = IsomorphicSolver(P, simp, q_solver) if Q != P else q_solver
+    q_orders = [_order_of_point(gens, words, gens[j][0]) for j in range(len(gens))]
+    for S in standard_candidates(N):
+        if _left(deadline) == 0.0:
+            return None
+        if _element_order_statistics(S.name) != stats or \
+                _centre_and_abelianization(S.name) != (centre, ab_order):
+            continue
+        images = _find_images(Q, q_orders, S, deadline)
+        if images is None:
+            continue
+        s_solver = _standard_solver(S.presentation, _left(deadline))
+        if s_solver is None:
+            return None                 # S's word problem undecided: the iso cannot be verified
+        iso = simp.then(_isomorphism(Q, S, images))
+        solvers = {P: p_solver, Q: q_solver, S.presentation: s_solver}
+
+        def decider(R: Presentation, solvers=solvers):
+            return solvers.get(R)
+
+        try:
+            record = iso.verify(solver=decider)
+        except VerificationError:       # never reached for a correct search; never hidden
+            raise
+        return FiniteRecognition(S.name, S.presentation, iso, ab, N, stats, centre, ab_order,
+                                 method, record, decider)
+    return None
+
+
+# -- the regular representation ------------------------------------------------------------------
+def _regular_representation(Q: Presentation, deadline: float | None, max_order: int):
+    """``(generator permutations, element words, complete solver, method)`` or None."""
+    if Q.n_generators == 0:
+        return [], [Word()], _free_solver(Q), "no generators"
+    left = _left(deadline)
+    rws = knuth_bendix(Q, max_seconds=left if left is not None else DEFAULT_SECONDS)
+    if not rws.confluent:
+        return None
+    try:
+        size = rws.size()
+        solver = RewritingSolver(rws)
+    except (NotProvenError, SolverError):
+        return None
+    if size == math.inf or size > max_order:
+        return None
+    N = int(size)
+    words = []
+    for w in rws.normal_forms(N):
+        words.append(w)
+    if len(words) != N:                 # the count and the listing disagree: refuse
+        return None
+    index = {w: k for k, w in enumerate(words)}
+    gens = []
+    for j in range(1, Q.n_generators + 1):
+        g = Word([j])
+        gens.append(tuple(index[solver.normal_form(w * g)] for w in words))
+    return gens, words, solver, "knuth-bendix"
+
+
+def _free_solver(Q: Presentation) -> Solver:
+    return FreeSolver(Q)
+
+
+def _walk(gens: list[Permutation], point: int, word: Word) -> int:
+    """The point reached from ``point`` by the word (right action; inverses by search)."""
+    for x in word:
+        if x > 0:
+            point = gens[x - 1][point]
+        else:
+            point = gens[-x - 1].index(point)
+    return point
+
+
+def _order_of_point(gens, words, point: int) -> int:
+    """The order of the element ``point`` of the regular representation."""
+    w = words[point]
+    k, x = 1, point
+    while x != 0:
+        x = _walk(gens, x, w)
+        k += 1
+    return k
+
+
+def _element_orders(gens, words) -> dict[int, int]:
+    counts: dict[int, int] = {}
+    for point in range(len(words)):
+        k = _order_of_point(gens, words, point)
+        counts[k] = counts.get(k, 0) + 1
+    return dict(sorted(counts.items()))
+
+
+def _centre_order(gens, words) -> int:
+    """Elements z with ``z g = g z`` for every generator g (points: ``0^(z g)`` = ``0^(g z)``)."""
+    return sum(1 for z in range(len(words))
+               if all(g[z] == _walk(gens, g[0], words[z]) for g in gens))
+
+
+# -- candidates ---------------------------------------------------------------------------------
+def standard_candidates(order: int) -> Iterator[StandardGroup]:
+    """Yield the standard groups of this order, preferred names first, each once.
+
+    Cyclic, then the other abelian groups, S_n, A_n, PSL(2, p), dihedral, generalized
+    quaternion, then direct products of two or three of these (nonabelian products only:
+    abelian ones are listed by their invariant factors).
+
+    Examples
+    --------
+    >>> [G.name for G in standard_candidates(12)]
+    ['Z/12', 'Z/2 x Z/6', 'A4', 'D12', 'Q12', 'Z/2 x S3']
+    """
+    seen: set[str] = set()
+    for G in _simple_candidates(order):
+        if G.name not in seen:
+            seen.add(G.name)
+            yield _remember(G)
+    for G in _products(order):
+        if G.name not in seen:
+            seen.add(G.name)
+            yield _remember(G)
+
+
+def _simple_candidates(order: int) -> Iterator[StandardGroup]:
+    if order == 1:
+        yield trivial_group()
+        return
+    for inv in _abelian_invariant_lists(order):
+        yield abelian_group(inv)
+    for n in range(3, MAX_SYMMETRIC_DEGREE + 1):
+        if math.factorial(n) == order:
+            yield symmetric_group(n)
+        if n >= 4 and math.factorial(n) // 2 == order:
+            yield alternating_group(n)
+    for p in PSL2_PRIMES:
+        if p * (p * p - 1) // 2 == order:
+            yield psl2(p)
+    if order >= 6 and order % 2 == 0 and order != 6:
+        yield dihedral_group(order)     # D6 is S3, listed above
+    if order >= 8 and order % 4 == 0:
+        yield quaternion_group(order)
+
+
+def _nonabelian(order: int) -> list[StandardGroup]:
+    return [G for G in _simple_candidates(order) if not G.group.is_abelian()]
+
+
+def _products(order: int) -> Iterator[StandardGroup]:
+    """Direct products ``A x B`` with B nonabelian: A abelian, or A nonabelian too."""
+    for d in range(2, order):
+        if order % d:
+            continue
+        e = order // d
+        for B in _nonabelian(e):
+            for inv in _abelian_invariant_lists(d):
+                yield direct_product(abelian_group(inv), B)
+            if d <= e:
+                for A in _nonabelian(d):
+                    if d < e or A.name <= B.name:
+                        yield direct_product(A, B)
+
+
+def _abelian_invariant_lists(order: int) -> list[tuple[int, ...]]:
+    """The invariant-factor lists ``d1 | d2 | ...`` (each > 1) of the abelian groups of order."""
+    def chains(rest: int, last: int) -> Iterator[tuple[int, ...]]:
+        if rest == 1:
+            yield ()
+            return
+        for d in range(2, rest + 1):
+            if rest % d == 0 and d % last == 0:
+                for tail in chains(rest // d, d):
+                    yield (d,) + tail
+
+    return sorted(chains(order, 1), key=lambda t: (len(t), t))
+
+
+@lru_cache(maxsize=256)
+def _element_order_statistics(name: str) -> dict[int, int]:
+    return _BUILT[name].group.element_order_statistics()
+
+
+@lru_cache(maxsize=256)
+def _centre_and_abelianization(name: str) -> tuple[int, int]:
+    S = _BUILT[name]
+    G = S.group
+    gens = G.generators
+    centre = sum(1 for z in G.elements()
+                 if all(compose(z, g) == compose(g, z) for g in gens))
+    return centre, S.order // G.derived_subgroup().order()
+
+
+_BUILT: dict[str, StandardGroup] = {}
+
+
+def _remember(G: StandardGroup) -> StandardGroup:
+    _BUILT.setdefault(G.name, G)
+    return _BUILT[G.name]
+
+
+# -- the search for images --------------------------------------------------------------------------
+def _find_images(Q: Presentation, orders: list[int], S: StandardGroup,
+                 deadline: float | None) -> list[Permutation] | None:
+    """Permutations of S for Q's generators: right orders, relators hold, generate S."""
+    G = S.group
+    n = Q.n_generators
+    if n == 0:
+        return [] if S.order == 1 else None
+    elements = list(G.elements())
+    by_order: dict[int, list[Permutation]] = {}
+    for g in elements:
+        by_order.setdefault(perm_order(g), []).append(g)
+    first = [g for g, _ in G.conjugacy_classes() if perm_order(g) == orders[0]]
+    choices = [first] + [by_order.get(orders[j], []) for j in range(1, n)]
+    checks: list[list[Word]] = [[] for _ in range(n)]
+    for r in Q.relators:
+        if r:
+            checks[max(abs(x) for x in r) - 1].append(r)
+    one = G.identity
+    images: list[Permutation] = []
+    counter = [0]
+
+    def extend(j: int) -> bool:
+        if j == n:
+            return PermutationGroup(images, G.degree).order() == S.order
+        for h in choices[j]:
+            counter[0] += 1
+            if counter[0] % 2048 == 0 and _left(deadline) == 0.0:
+                return False
+            images.append(h)
+            if all(apply_word(images, r, G.degree) == one for r in checks[j]) and extend(j + 1):
+                return True
+            images.pop()
+        return False
+
+    return list(images) if extend(0) else None
+
+
+def _isomorphism(Q: Presentation, S: StandardGroup, images: list[Permutation]) -> Isomorphism:
+    """``Q -> S``: Q's generators to words for their images, S's generators back through them."""
+    std = S.presentation
+    forward = [S.group.word(h) for h in images]
+    H = PermutationGroup(images, S.group.degree)
+    backward = [H.word(x) for x in S.group.generators]
+    return Isomorphism(Homomorphism(Q, std, forward), Homomorphism(std, Q, backward),
+                       description=f"images in {S.name}'s permutation group satisfying the "
+                                   "relators and generating it (orders equal)")
+
+
+_SOLVERS: dict[Presentation, Solver] = {}
+
+
+def _standard_solver(S: Presentation, seconds: float | None) -> Solver | None:
+    """A complete solver for a standard presentation (cached: they are few)."""
+    if S in _SOLVERS:
+        return _SOLVERS[S]
+    if S.n_generators == 0:
+        return _free_solver(S)
+    rws = knuth_bendix(S, max_seconds=seconds if seconds is not None else DEFAULT_SECONDS)
+    try:
+        solver = RewritingSolver(rws)
+    except SolverError:
+        return None
+    _SOLVERS[S] = solver
+    return solver
