@@ -4,10 +4,11 @@ The route (issue 16, parts 5 and 6):
 
 1. Simplify ``P`` to ``Q`` by Tietze moves (isomorphism kept). If ``H1`` has a free
    part the group is infinite and nothing is tried here.
-2. Prove ``Q`` finite and build its **regular representation**: a complete rewriting
-   system (Knuth–Bendix) whose irreducible words are the elements; each generator acts on
-   them by right multiplication. The order ``N`` is then a theorem, and so is every
-   answer of the solver the system gives.
+2. Prove ``Q`` finite and build its **regular representation**: a coset enumeration over
+   the trivial subgroup (:func:`~fpgroups.cosets.enumerate_cosets`, the table re-checked),
+   or else a complete rewriting system (Knuth–Bendix) whose irreducible words are the
+   elements; each generator acts on them by right multiplication. The order ``N`` is then
+   a theorem, and so is every answer of the solver it gives.
 3. Compute invariants of the group: ``N``, the number of elements of each order, the
    order of the centre and of the abelianization ``G/G'``; list the standard groups of
    order ``N`` (:mod:`fpgroups.permgroups.standard`: cyclic, dihedral, generalized
@@ -45,20 +46,20 @@ presentations: images satisfying the relators).
 from __future__ import annotations
 
 import math
-import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from functools import lru_cache
 
-from .._runner import deadline_after
-from ..errors import (InvalidArgumentError, InvalidPresentationError, NotProvenError,
-                     SolverError, VerificationError)
+from .._runner import deadline_after, seconds_left
+from ..cosets import CosetTable, enumerate_cosets
+from ..errors import (BudgetExceededError, InvalidArgumentError, InvalidPresentationError,
+                      NotProvenError, SolverError, VerificationError)
 from ..homomorphism import Homomorphism, Isomorphism, VerificationRecord
 from ..invariants.abelian import abelian_invariants
 from ..permgroups.group import PermutationGroup
 from ..permgroups.permutation import Permutation, apply_word, compose, order as perm_order
 from ..permgroups.standard import (MAX_SYMMETRIC_DEGREE, PSL2_PRIMES, StandardGroup,
-                                   abelian_group, alternating_group, cyclic_group,
+                                   abelian_group, alternating_group,
                                    dihedral_group, direct_product, psl2, quaternion_group,
                                    symmetric_group, trivial_group)
 from ..presentation import Presentation
@@ -74,6 +75,8 @@ __all__ = ["recognize_finite", "FiniteRecognition", "standard_candidates", "MAX_
 MAX_ORDER = 6000
 #: The budget of :func:`recognize_finite` when none is given (seconds).
 DEFAULT_SECONDS = 3.0
+#: Coset enumeration may use this many times ``max_order`` rows before giving up.
+COSET_FACTOR = 8
 
 
 @dataclass(frozen=True)
@@ -153,7 +156,7 @@ def recognize_finite(P: Presentation, *, max_seconds: float | None = DEFAULT_SEC
 
 
 def _left(deadline: float | None) -> float | None:
-    return None if deadline is None else max(0.0, deadline - time.monotonic())
+    return seconds_left(deadline)
 
 
 def _recognize(P: Presentation, deadline: float | None, max_order: int):
@@ -200,40 +203,81 @@ def _recognize(P: Presentation, deadline: float | None, max_order: int):
 
 # -- the regular representation ------------------------------------------------------------------
 def _regular_representation(Q: Presentation, deadline: float | None, max_order: int):
-    """``(generator permutations, element words, complete solver, method)`` or None."""
+    """Return ``(generator permutations, element words, complete solver, method)`` or None.
+
+    Coset enumeration over the trivial subgroup first (half the time left), then a
+    complete rewriting system; either proves the order and decides the word problem.
+    """
     if Q.n_generators == 0:
-        return [], [Word()], _free_solver(Q), "no generators"
+        return [], [Word()], FreeSolver(Q), "no generators"
     left = _left(deadline)
-    rws = knuth_bendix(Q, max_seconds=left if left is not None else DEFAULT_SECONDS)
+    try:
+        table = enumerate_cosets(Q, (), max_cosets=max(COSET_FACTOR * max_order, 1000),
+                                 max_seconds=DEFAULT_SECONDS / 2 if left is None else left / 2)
+    except BudgetExceededError:
+        table = None
+    if table is not None:
+        if table.index > max_order:
+            return None
+        solver = _RegularSolver(Q, table)
+        return list(table.permutations()), list(table.transversal()), solver, \
+            "coset enumeration"
+    left = _left(deadline)
+    rws = knuth_bendix(Q, max_seconds=DEFAULT_SECONDS if left is None else left)
     if not rws.confluent:
         return None
     try:
         size = rws.size()
-        solver = RewritingSolver(rws)
+        kb_solver = RewritingSolver(rws)
     except (NotProvenError, SolverError):
         return None
     if size == math.inf or size > max_order:
         return None
     N = int(size)
-    words = []
-    for w in rws.normal_forms(N):
-        words.append(w)
+    words = list(rws.normal_forms(N))
     if len(words) != N:                 # the count and the listing disagree: refuse
         return None
     index = {w: k for k, w in enumerate(words)}
-    gens = []
-    for j in range(1, Q.n_generators + 1):
-        g = Word([j])
-        gens.append(tuple(index[solver.normal_form(w * g)] for w in words))
-    return gens, words, solver, "knuth-bendix"
+    gens = [tuple(index[kb_solver.normal_form(w * Word([j]))] for w in words)
+            for j in range(1, Q.n_generators + 1)]
+    return gens, words, kb_solver, "knuth-bendix"
 
 
-def _free_solver(Q: Presentation) -> Solver:
-    return FreeSolver(Q)
+class _RegularSolver(Solver):
+    """The word problem of a finite group decided by its regular representation.
+
+    A complete coset table of the trivial subgroup, from the enumeration (whose record
+    bounds the index from above) and re-checked on construction (the bound from below):
+    its rows are the elements, and a word's normal form is the shortlex-least word of
+    its row (:meth:`~fpgroups.cosets.CosetTable.transversal`). Private stand-in for the
+    cosets package's finite solver.
+    """
+
+    canonical = True
+    complete = True
+    method = "coset enumeration"
+
+    def __init__(self, presentation: Presentation, table: CosetTable):
+        super().__init__(presentation)
+        if table.presentation != presentation or table.subgroup or \
+                not table.certificate.strategy:
+            raise SolverError("the regular representation needs an enumerated coset table "
+                              "of the trivial subgroup of this presentation")
+        table.verify()
+        self.table = table
+        self._words = table.transversal()
+
+    @property
+    def certificate(self):
+        """The coset table's certificate (its index is the order)."""
+        return self.table.certificate
+
+    def _reduce(self, word: Word) -> Word:
+        return self._words[self.table.coset_of(word)]
 
 
 def _walk(gens: list[Permutation], point: int, word: Word) -> int:
-    """The point reached from ``point`` by the word (right action; inverses by search)."""
+    """Return the point reached from ``point`` by the word (right action)."""
     for x in word:
         if x > 0:
             point = gens[x - 1][point]
@@ -243,7 +287,7 @@ def _walk(gens: list[Permutation], point: int, word: Word) -> int:
 
 
 def _order_of_point(gens, words, point: int) -> int:
-    """The order of the element ``point`` of the regular representation."""
+    """Return the order of the element ``point`` of the regular representation."""
     w = words[point]
     k, x = 1, point
     while x != 0:
@@ -330,7 +374,7 @@ def _products(order: int) -> Iterator[StandardGroup]:
 
 
 def _abelian_invariant_lists(order: int) -> list[tuple[int, ...]]:
-    """The invariant-factor lists ``d1 | d2 | ...`` (each > 1) of the abelian groups of order."""
+    """Return the invariant-factor lists ``d1 | d2 | ...`` of the abelian groups of order."""
     def chains(rest: int, last: int) -> Iterator[tuple[int, ...]]:
         if rest == 1:
             yield ()
@@ -366,7 +410,7 @@ def _remember(G: StandardGroup) -> StandardGroup:
     return _BUILT[G.name]
 
 
-# -- the search for images --------------------------------------------------------------------------
+# -- the search for images ----------------------------------------------------------------------
 def _find_images(Q: Presentation, orders: list[int], S: StandardGroup,
                  deadline: float | None) -> list[Permutation] | None:
     """Permutations of S for Q's generators: right orders, relators hold, generate S."""
@@ -419,11 +463,11 @@ _SOLVERS: dict[Presentation, Solver] = {}
 
 
 def _standard_solver(S: Presentation, seconds: float | None) -> Solver | None:
-    """A complete solver for a standard presentation (cached: they are few)."""
+    """Return a complete solver for a standard presentation (cached: they are few)."""
     if S in _SOLVERS:
         return _SOLVERS[S]
     if S.n_generators == 0:
-        return _free_solver(S)
+        return FreeSolver(S)
     rws = knuth_bendix(S, max_seconds=seconds if seconds is not None else DEFAULT_SECONDS)
     try:
         solver = RewritingSolver(rws)

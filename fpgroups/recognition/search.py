@@ -28,7 +28,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from math import gcd
 
-from .._runner import OutOfBudget, Runner, deadline_after
+from .._runner import OutOfBudget, Runner, deadline_after, seconds_left
 from ..errors import (BudgetExceededError, InvalidArgumentError, InvalidPresentationError,
                      VerificationError)
 from ..examples import free_abelian_group, surface_group, torus_knot_group
@@ -110,17 +110,17 @@ def recognize(P: Presentation, depth: int = 3, beam: int = 12, max_nodes: int = 
     >>> fg.recognize(fg.Presentation.parse("<a, b | a^2, b^3>")).name
     'Z/2 * Z/3'
     """
-    deadline_after(max_seconds)     # a bad budget is refused before any work
-    if isinstance(P, Presentation) and P.relators:
+    deadline = deadline_after(max_seconds)     # a bad budget is refused before any work
+    search = RecognitionSearch(P, depth, beam, max_nodes)
+    if P.relators:
         # a finite group, proven so by a complete solver, is named from its regular
-        # representation (fpgroups.recognition.finite); None for infinite H1 at once
+        # representation (fpgroups.recognition.finite); None at once when H1 is infinite
         share = None if max_seconds is None else max_seconds * FINITE_SHARE
         found = recognize_finite(P, max_seconds=share)
         if found is not None:
             return Recognition(found.name, found.standard, found.iso, found.abelian_invariants,
                                found.reason, found)
-    search = RecognitionSearch(P, depth, beam, max_nodes)
-    search.run(max_seconds=max_seconds)
+    search.run(max_seconds=seconds_left(deadline))
     if search.result is None:       # stopped by the budget
         return Recognition(None, None, None, search._ab or (),
                            f"not recognized within max_seconds={max_seconds} (search stopped "
