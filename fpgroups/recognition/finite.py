@@ -115,6 +115,9 @@ class FiniteRecognition:
     record: VerificationRecord
     solver: Callable[[Presentation], Solver | None]
 
+    def __str__(self) -> str:
+        return str(self.record)
+
     @property
     def reason(self) -> str:
         """How the name was found, as one line."""

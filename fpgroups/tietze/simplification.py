@@ -8,6 +8,8 @@ Robertson): repeat
 2. *shorten*: when a cyclic subword of one relator is more than half of (a cyclic
    permutation of) another relator or its inverse, replace it by the shorter rest; this
    includes sympy's reduction of powers modulo a relator ``g^n``;
+2b. *equal-length substitutions* (GAP's ``TzSearchEqual``): chains of substitutions of
+   exactly half a relator, kept when they make a relator redundant or shorter;
 3. *eliminate*: among the generators occurring exactly once in some relator, eliminate
    the one whose substitution grows the total relator length least;
 
@@ -38,9 +40,10 @@ from __future__ import annotations
 
 from .._runner import deadline_after, past
 from ..errors import TietzeError
-from ..homomorphism import Isomorphism
+from ..homomorphism import Homomorphism, Isomorphism
 from ..presentation import Presentation
 from ..proofs import Consequence, Factor
+from ..solvers.base import Solver
 from ..words import Word
 from .moves import eliminate_generator, relabel, remove_relator, replace_relator
 
@@ -49,7 +52,8 @@ __all__ = ["simplify", "clean", "shorten"]
 
 def simplify(P: Presentation, *, eliminate: bool = True, max_rounds: int = 10_000,
              max_seconds: float | None = None, allow_longer: bool = False,
-             max_steps: int | None = None) -> tuple[Presentation, Isomorphism]:
+             max_steps: int | None = None, solver: Solver | None = None
+             ) -> tuple[Presentation, Isomorphism]:
     """Simplify a presentation by Tietze moves.
 
     Parameters
@@ -74,12 +78,24 @@ def simplify(P: Presentation, *, eliminate: bool = True, max_rounds: int = 10_00
         shortest presentation met on the way is returned. True: return where the moves
         ended, fewest generators first (what a search over generating sets wants, such as
         :func:`~fpgroups.recognition.recognize`'s).
+    solver : Solver, optional
+        A complete solver for ``P`` (``fg.word_problem(P)``, a coset-table solver...).
+        When it proves every generator trivial, the result is ``<>`` at once: Tietze moves
+        alone may never see that a group is trivial, and this layer calls no solver of its
+        own. That isomorphism carries no explicit proofs: verify it with
+        ``iso.verify(solver=...)`` (the same solver), or the default decider.
 
     Returns
     -------
     (Q, iso) : tuple
         The simplified presentation and an :class:`~fpgroups.homomorphism.Isomorphism`
-        ``P -> Q`` whose ``verify()`` needs no solver.
+        ``P -> Q`` whose ``verify()`` needs no solver (except after a collapse by
+        ``solver``).
+
+    Raises
+    ------
+    TietzeError
+        A bad bound, or a ``solver`` that is not a Solver for ``P``.
 
     Examples
     --------
@@ -96,6 +112,10 @@ def simplify(P: Presentation, *, eliminate: bool = True, max_rounds: int = 10_00
                                   or max_steps < 0):
         raise TietzeError(f"max_steps must be a non-negative integer or None, got {max_steps!r}")
     budget = _Budget(deadline_after(max_seconds), max_steps)
+    if solver is not None:
+        collapsed = _collapse_if_trivial(P, solver)
+        if collapsed is not None:
+            return collapsed
     Q, iso = relabel(P)  # identity move: the chain always has a start
     best = (_size(Q), Q, iso)
     for _ in range(max_rounds):
@@ -104,6 +124,8 @@ def simplify(P: Presentation, *, eliminate: bool = True, max_rounds: int = 10_00
         Q, iso = clean(Q, iso)
         best = min(best, (_size(Q), Q, iso), key=lambda b: b[0])
         Q, iso, shortened = shorten(Q, iso, budget=budget)
+        if not shortened:
+            Q, iso, shortened = _equal_length_step(Q, iso, budget)
         if shortened:
             best = min(best, (_size(Q), Q, iso), key=lambda b: b[0])
             continue
@@ -119,6 +141,23 @@ def simplify(P: Presentation, *, eliminate: bool = True, max_rounds: int = 10_00
     if budget.spent():
         return Q, iso       # out of budget: the cosmetic last move is skipped
     return _prefer_positive(Q, iso)
+
+
+def _collapse_if_trivial(P: Presentation, solver: Solver
+                         ) -> tuple[Presentation, Isomorphism] | None:
+    """Return ``(<>, iso)`` when the complete ``solver`` proves every generator trivial."""
+    if not isinstance(solver, Solver):
+        raise TietzeError(f"solver must be an fpgroups Solver, got {type(solver).__name__}")
+    if solver.presentation != P:
+        raise TietzeError(f"the solver given is for {solver.presentation}, not for {P}")
+    if solver.complete is not True or P.n_generators == 0:
+        return None
+    if not all(solver.is_identity(P.generator(k + 1)) is True for k in range(P.n_generators)):
+        return None
+    E = Presentation([], name=P.name)
+    iso = Isomorphism(Homomorphism(P, E, [()] * P.n_generators), Homomorphism(E, P, []),
+                      description=f"every generator proven trivial by {solver.method}")
+    return E, iso
 
 
 class _Budget:
@@ -182,7 +221,14 @@ def shorten(Q: Presentation, iso: Isomorphism, *, budget: _Budget | None = None
     found = _best_substitution(Q.relators, budget or _Budget())
     if found is None:
         return Q, iso, False
-    i, j, p, e, q, L = found
+    Q, iso = _apply_substitution(Q, iso, found)
+    return Q, iso, True
+
+
+def _apply_substitution(Q: Presentation, iso: Isomorphism, move: tuple
+                        ) -> tuple[Presentation, Isomorphism]:
+    """Replace relator i by the substitution ``move = (i, j, p, e, q, L)`` (with its proofs)."""
+    i, j, p, e, q, _ = move
     ri, rj = Q.relators[i], Q.relators[j]
     D = rj if e == 1 else rj.inverse()
     d1 = D[:q]
@@ -194,7 +240,91 @@ def shorten(Q: Presentation, iso: Isomorphism, *, budget: _Budget | None = None
     proof = Consequence((Factor(j, -e, d1), Factor(i, 1, A))).conjugate(a)
     back = Consequence((Factor(j, e, d1 * A.inverse()), Factor(i, 1, a.inverse() * A.inverse())))
     Q, step = replace_relator(Q, i, c, proof, back)
-    return Q, iso.then(step), True
+    return Q, iso.then(step)
+
+
+def _substituted(ri: Word, move: tuple, rj: Word) -> Word:
+    """Return the relator :func:`_apply_substitution` puts in place of ``ri``."""
+    _, _, p, e, q, _ = move
+    D = rj if e == 1 else rj.inverse()
+    R = D[q:] * D[:q]
+    return (R.inverse() * (ri[p:] * ri[:p])).cyclic_decomposition()[1]
+
+
+def _moves_on(rels: tuple[Word, ...], i: int, budget: _Budget):
+    """Yield the substitutions ``(i, j, p, e, q, L)`` into relator i with ``2L >= len(r_j)``.
+
+    Equal-length ones (``2L == len(r_j)``) included: they keep the total length and are the
+    moves :func:`_equal_length_step` chains.
+    """
+    t = rels[i].letters
+    n = len(t)
+    for j, rj in enumerate(rels):
+        if j == i or not rj:
+            continue
+        m = len(rj)
+        if 2 * min(m, n) < m:
+            continue
+        for e, D in ((1, rj.letters), (-1, rj.inverse().letters)):
+            for q in range(m):
+                for p in range(n):
+                    if t[p] != D[q]:
+                        continue
+                    if budget.spend(1):
+                        return
+                    L = 1
+                    limit = min(m, n)
+                    while L < limit and t[(p + L) % n] == D[(q + L) % m]:
+                        L += 1
+                    if 2 * L >= m:
+                        yield (i, j, p, e, q, L)
+
+
+#: States explored per relator by the equal-length search (it is a bounded heuristic).
+EQUAL_LENGTH_STATES = 60
+#: Longest chain of equal-length substitutions tried before a relator is dropped or shortened.
+EQUAL_LENGTH_DEPTH = 3
+
+
+def _equal_length_step(Q: Presentation, iso: Isomorphism, budget: _Budget
+                       ) -> tuple[Presentation, Isomorphism, bool]:
+    """Chain substitutions that keep a relator's length until it is redundant or shorter.
+
+    GAP's Tietze program also makes substitutions of exactly half a relator
+    (``TzSearchEqual``): they change no length, but can turn a relator into a copy of
+    another (then :func:`clean` drops it) or open a shortening. A breadth-first search,
+    per relator, over chains of at most :data:`EQUAL_LENGTH_DEPTH` such moves (at most
+    :data:`EQUAL_LENGTH_STATES` states) looks for a relator that is trivial, equal to
+    another up to rotation and inversion, or shorter; the chain found is applied, each
+    move with its proofs. Q8's ``<a, b | a^4, a^2 b^-2, b a b^-1 a>`` loses ``a^4`` so.
+    """
+    rels = Q.relators
+    for i, ri in enumerate(rels):
+        others = {r.cyclic_normal_form() for k, r in enumerate(rels) if k != i}
+        seen = {ri.cyclic_normal_form()}
+        frontier: list[tuple[Word, list]] = [(ri, [])]
+        for _ in range(EQUAL_LENGTH_DEPTH):
+            nxt: list[tuple[Word, list]] = []
+            for w, path in frontier:
+                current = rels[:i] + (w,) + rels[i + 1:]
+                for move in _moves_on(current, i, budget):
+                    new = _substituted(w, move, rels[move[1]])
+                    key = new.cyclic_normal_form()
+                    if key in seen:
+                        continue
+                    seen.add(key)
+                    if not new or key in others or len(new) < len(ri):
+                        for m in path + [move]:
+                            Q, iso = _apply_substitution(Q, iso, m)
+                        return Q, iso, True
+                    if len(new) == len(ri) and len(seen) < EQUAL_LENGTH_STATES:
+                        nxt.append((new, path + [move]))
+                if budget.spent():
+                    return Q, iso, False
+            frontier = nxt
+            if not frontier:
+                break
+    return Q, iso, False
 
 
 def _best_substitution(rels: tuple[Word, ...], budget: _Budget):

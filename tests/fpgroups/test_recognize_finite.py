@@ -139,3 +139,30 @@ def test_direct_products_of_standard_groups_are_named():
         r = recognize_finite(G.presentation)
         assert r is not None and r.name == G.name
         assert r.iso.verify(solver=r.solver).proven
+
+
+# -- part 6: simplification uses what the solvers prove ----------------------------------------
+def test_simplify_q8_is_no_worse_than_gap():
+    """GAP's SimplifiedFpGroup reaches total relator length 8; a^4 is redundant."""
+    P = fg.Presentation.parse("<a, b | a^4, a^2 b^-2, b a b^-1 a>")
+    Q, iso = fg.simplify(P)
+    assert Q.total_length() <= 8 and Q.n_generators == 2
+    record = iso.verify()
+    assert record.proven and record.methods() == ["explicit proof"]
+    assert recognize_finite(Q).name == "Q8"
+
+
+def test_simplify_collapses_a_group_a_solver_proves_trivial():
+    P = fg.Presentation.parse("<a, b, c | a^-1 b a b^-2, b^-1 c b c^-2, c^-1 a c a^-2>")
+    assert fg.simplify(P)[0].n_generators == 3          # Tietze moves alone do not see it
+    solver = fg.word_problem(P)
+    Q, iso = fg.simplify(P, solver=solver)
+    assert str(Q) == "<>" and iso.source == P
+    assert iso.verify(solver=lambda R: solver if R == P else None).proven
+    # a nontrivial group is simplified as usual; a solver for another group is refused
+    S3 = examples.get("S3").presentation
+    assert fg.simplify(S3, solver=fg.word_problem(S3))[0].n_generators == 2
+    with pytest.raises(fg.TietzeError, match="not for"):
+        fg.simplify(S3, solver=solver)
+    with pytest.raises(fg.TietzeError, match="must be an fpgroups Solver"):
+        fg.simplify(S3, solver="kb")
