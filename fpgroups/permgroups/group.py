@@ -158,6 +158,43 @@ class PermutationGroup:
             raise InvalidPermutationError(f"{g!r} is not in the group")
         return w
 
+    def shortest_words(self, max_elements: int = MAX_ELEMENTS) -> dict[Permutation, Word]:
+        """Return a shortest word (generators and inverses) for every element.
+
+        Breadth-first search of the Cayley graph, letters tried in the order
+        ``1, -1, 2, -2, ...``, so each word is the shortlex-least of its length class among
+        those the search meets first. Memory is the order times the degree.
+
+        Raises
+        ------
+        GroupTooLargeError
+            If the order exceeds ``max_elements``.
+
+        Examples
+        --------
+        >>> G = PermutationGroup([(1, 2, 3, 4, 0)])
+        >>> G.shortest_words()[(4, 0, 1, 2, 3)]
+        Word([-1])
+        """
+        n = self.order()
+        if n > max_elements:
+            raise GroupTooLargeError(f"the group has order {n}, above max_elements="
+                                     f"{max_elements}: no table of shortest words")
+        steps = []
+        for k, g in enumerate(self.generators):
+            steps.append((k + 1, g))
+            steps.append((-(k + 1), invert(g)))
+        table = {self.identity: Word()}
+        queue = [self.identity]
+        for x in queue:
+            wx = table[x]
+            for letter, g in steps:
+                y = compose(x, g)
+                if y not in table:
+                    table[y] = wx * Word._from_reduced((letter,))
+                    queue.append(y)
+        return table
+
     def evaluate(self, word: Word | Iterable[int]) -> Permutation:
         """Return the permutation of a word in the generators."""
         return apply_word(self.generators, word, self.degree)

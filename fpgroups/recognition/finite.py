@@ -75,6 +75,8 @@ __all__ = ["recognize_finite", "FiniteRecognition", "standard_candidates", "MAX_
 MAX_ORDER = 6000
 #: The budget of :func:`recognize_finite` when none is given (seconds).
 DEFAULT_SECONDS = 3.0
+#: Up to this order the isomorphism's words are shortest words (a Cayley-graph search).
+SHORTEST_WORDS_ORDER = 2520
 #: Coset enumeration may use this many times ``max_order`` rows before giving up.
 COSET_FACTOR = 8
 
@@ -454,12 +456,26 @@ def _find_images(Q: Presentation, orders: list[int], S: StandardGroup,
 def _isomorphism(Q: Presentation, S: StandardGroup, images: list[Permutation]) -> Isomorphism:
     """``Q -> S``: Q's generators to words for their images, S's generators back through them."""
     std = S.presentation
-    forward = [S.group.word(h) for h in images]
     H = PermutationGroup(images, S.group.degree)
-    backward = [H.word(x) for x in S.group.generators]
+    if S.order <= SHORTEST_WORDS_ORDER:     # shortest words: short isomorphisms to read
+        in_s, in_h = _shortest(S), H.shortest_words()
+        forward = [in_s[h] for h in images]
+        backward = [in_h[x] for x in S.group.generators]
+    else:                                   # Schreier-Sims words
+        forward = [S.group.word(h) for h in images]
+        backward = [H.word(x) for x in S.group.generators]
     return Isomorphism(Homomorphism(Q, std, forward), Homomorphism(std, Q, backward),
                        description=f"images in {S.name}'s permutation group satisfying the "
                                    "relators and generating it (orders equal)")
+
+
+@lru_cache(maxsize=16)
+def _shortest_by_name(name: str) -> dict:
+    return _BUILT[name].group.shortest_words()
+
+
+def _shortest(S: StandardGroup) -> dict:
+    return _shortest_by_name(_remember(S).name)
 
 
 _SOLVERS: dict[Presentation, Solver] = {}
