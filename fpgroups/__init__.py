@@ -49,6 +49,11 @@ from .cosets import CosetCertificate, CosetEnumeration, CosetTable, enumerate_co
 from .errors import EnumerationBudgetError
 # 5: recognition
 from .recognition import Recognition, RecognitionSearch, recognize
+# 2 and 5: permutation groups and naming finite groups (issue 16, parts 5-6)
+from . import permgroups
+from .permgroups import PermutationGroup, StandardGroup
+from .errors import GroupTooLargeError, InvalidPermutationError
+from .recognition import FiniteRecognition, recognize_finite
 # 6: the front door
 from .front_door import word_problem
 
@@ -79,6 +84,9 @@ __all__ = [
     "recognize", "Recognition", "word_problem",
     # the runners (fpgroups._runner.Runner: run_for, run_until, finished, stopped_by)
     "Runner", "OrderingRace", "DehnSearch", "RecognitionSearch",
+    # permutation groups and naming finite groups (issue 16, parts 5-6)
+    "permgroups", "PermutationGroup", "StandardGroup", "GroupTooLargeError",
+    "InvalidPermutationError", "FiniteRecognition", "recognize_finite",
     # coset enumeration, orders, the finite solver (issue 16, parts 1-2)
     "CosetEnumeration", "CosetTable", "CosetCertificate", "enumerate_cosets",
     "EnumerationBudgetError",

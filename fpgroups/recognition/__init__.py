@@ -2,9 +2,13 @@
 
 :func:`recognize` (in :mod:`fpgroups.recognition.search`) simplifies a presentation and
 matches standard forms, with a search over changes of generators; every name it returns
-carries an isomorphism whose ``verify()`` passed.
+carries an isomorphism whose ``verify()`` passed. Finite groups are named by
+:func:`recognize_finite` (in :mod:`fpgroups.recognition.finite`) from their regular
+representation, which ``recognize`` tries first when H1 is finite.
 """
 
+from .finite import FiniteRecognition, recognize_finite, standard_candidates
 from .search import Recognition, RecognitionSearch, recognize
 
-__all__ = ["recognize", "Recognition", "RecognitionSearch"]
+__all__ = ["recognize", "Recognition", "RecognitionSearch", "recognize_finite",
+           "FiniteRecognition", "standard_candidates"]
