@@ -44,8 +44,16 @@ from .invariants import abelian_invariants, alexander_polynomial, count_homomorp
 from .rewriting import (KnuthBendix, OrderingRace, RewritingSolver, RewritingSystem,
                         knuth_bendix, search_orderings)
 from .dehn import DehnSearch, DehnSolver, check_dehn, small_cancellation
+# 4: coset enumeration (Todd-Coxeter), orders, the finite solver (issue 16, parts 1-2)
+from .cosets import CosetCertificate, CosetEnumeration, CosetTable, enumerate_cosets
+from .errors import EnumerationBudgetError
 # 5: recognition
 from .recognition import Recognition, RecognitionSearch, recognize
+# 2 and 5: permutation groups and naming finite groups (issue 16, parts 5-6)
+from . import permgroups
+from .permgroups import PermutationGroup, StandardGroup
+from .errors import GroupTooLargeError, InvalidPermutationError
+from .recognition import FiniteRecognition, recognize_finite
 # 6: the front door
 from .front_door import word_problem
 # separation certificates (issue 14.1): answers with evidence (layer 3), quotients (layer 4)
@@ -80,6 +88,12 @@ __all__ = [
     "recognize", "Recognition", "word_problem",
     # the runners (fpgroups._runner.Runner: run_for, run_until, finished, stopped_by)
     "Runner", "OrderingRace", "DehnSearch", "RecognitionSearch",
+    # permutation groups and naming finite groups (issue 16, parts 5-6)
+    "permgroups", "PermutationGroup", "StandardGroup", "GroupTooLargeError",
+    "InvalidPermutationError", "FiniteRecognition", "recognize_finite",
+    # coset enumeration, orders, the finite solver (issue 16, parts 1-2)
+    "CosetEnumeration", "CosetTable", "CosetCertificate", "enumerate_cosets",
+    "EnumerationBudgetError",
     # separation certificates (issue 14.1)
     "Decision", "SeparatingQuotient", "QuotientFamily", "Separator", "separate",
     "quotient_family", "abelianization_map",

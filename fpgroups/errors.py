@@ -37,11 +37,15 @@ __all__ = [
     "SolverError",
     "NotProvenError",
     "BudgetExceededError",
+    "EnumerationBudgetError",
     "MissingExtraError",
     "BatchError",
     "TaskTimeoutError",
     "WorkerDiedError",
     "UnreachableSchedulerError",
+    # permutation groups (fpgroups.permgroups)
+    "InvalidPermutationError",
+    "GroupTooLargeError",
 ]
 
 
@@ -161,6 +165,14 @@ class UnknownExampleError(FPGroupsError, LookupError):
     """No catalogue entry (:mod:`fpgroups.examples`) has this name."""
 
 
+class InvalidPermutationError(InvalidArgumentError):
+    """A permutation is not a tuple of the points ``0..n-1`` each once, or has the wrong degree."""
+
+
+class GroupTooLargeError(InvalidArgumentError):
+    """A permutation-group computation that lists elements was asked of a group above its bound."""
+
+
 class UnreadableInputError(InvalidArgumentError):
     """An input file cannot be read (missing, unreadable, or not text)."""
 
@@ -196,6 +208,20 @@ class BudgetExceededError(SolverError):
         super().__init__(message)
         self.partial = partial
         self.budget = budget
+
+
+class EnumerationBudgetError(BudgetExceededError):
+    """A coset enumeration stopped at a bound (``max_cosets``, ``max_seconds``) unfinished.
+
+    A stopped enumeration never reports an index: the incomplete table bounds nothing.
+
+    Attributes
+    ----------
+    partial : object
+        The :class:`~fpgroups.cosets.CosetEnumeration` runner as it stopped (resumable).
+    budget : str
+        Which bound ran out, e.g. ``'max_cosets=1000'`` or ``'max_seconds=0.5'``.
+    """
 
 
 class MissingExtraError(FPGroupsError, ImportError):
