@@ -44,10 +44,12 @@ import time
 from collections import OrderedDict
 from collections.abc import Iterator
 from dataclasses import dataclass, field
+from functools import lru_cache
 from math import factorial
 from typing import Any
 
-from ..errors import FPGroupsError, InvalidArgumentError, VerificationError
+from ..errors import FPGroupsError, InvalidArgumentError, UnknownGroupError, VerificationError
+from ..permgroups import psl2
 from ..presentation import Presentation, WordInput
 from ..tietze.simplification import simplify as _simplify
 from ..words import Word
@@ -57,9 +59,12 @@ from .quotients import TICK_NODES, _closure, _inv, homomorphism_search, permutat
 __all__ = ["SeparatingQuotient", "QuotientFamily", "Separator", "separate", "quotient_family",
            "SOURCES", "MAX_MEMBERS", "MAX_FAMILY_NODES"]
 
-#: The permutation groups searched, cheapest first (a homomorphism to a subgroup of S_n,
-#: A_n and PSL(2, 5) = A5 in S5, PSL(2, 7) in S7 among them, is found in S_n).
-SOURCES: tuple[str, ...] = ("S3", "S4", "S5", "S6", "S7")
+#: The permutation groups searched, cheapest (smallest) first: the symmetric groups up to
+#: S7 (a homomorphism to any subgroup of S_n, A_n and PSL(2, 5) = A5 among them, is found
+#: in S_n) and PSL(2, p) for p = 7, 11, 13 on the projective line (from
+#: :func:`fpgroups.permgroups.psl2`; PSL(2, 7) also lies in S7, but is 30 times smaller).
+SOURCES: tuple[str, ...] = ("S3", "S4", "S5", "PSL(2,7)", "PSL(2,11)", "S6", "PSL(2,13)",
+                            "S7")
 
 #: Most homomorphisms kept per presentation (each word check evaluates all of them).
 MAX_MEMBERS = 2_000
@@ -198,9 +203,9 @@ class SeparatingQuotient:
             return f"separated by the abelianization {self.target}"
         degree = len(self.images[0])
         order = self.image_order()
-        if order == factorial(degree):
+        if order == _target_order(self.target):
             return f"separated by a homomorphism onto {self.target}"
-        if order * 2 == factorial(degree):
+        if self.target.startswith("S") and order * 2 == factorial(degree):
             return f"separated by a homomorphism onto A{degree} in {self.target}"
         return f"separated by a homomorphism to {self.target} (image of order {order})"
 
@@ -326,7 +331,7 @@ class QuotientFamily:
     >>> import fpgroups as fg
     >>> fam = quotient_family(fg.examples.get("trefoil").presentation)
     >>> fam.extend(max_nodes=10_000)
-    >>> sorted({name for name, _ in fam.members})[:2]
+    >>> [name for name, _ in fam.members][:2]
     ['S3', 'S4']
     """
 
@@ -436,7 +441,7 @@ class QuotientFamily:
                 if not self._source:
                     self.exhausted = True
                     return
-                self._search = homomorphism_search(self._Q, permutation_group(self._source))
+                self._search = homomorphism_search(self._Q, _elements(self._source))
             found = next(self._search, _DONE)
             if found is _DONE:
                 self._search = None
@@ -447,7 +452,7 @@ class QuotientFamily:
             images, _, least = found
             if not least:
                 continue
-            member = self._lift(images)
+            member = self._lift(images, transitive=self._source.startswith("S"))
             if member is not None:
                 self.members.append((self._source, member))
                 self._inverses.append(tuple(_inv(p) for p in member))
@@ -469,8 +474,13 @@ class QuotientFamily:
                        for g in range(1, P.n_generators + 1)]
         return True
 
-    def _lift(self, q_images) -> tuple[tuple[int, ...], ...] | None:
-        """Images of P's generators from those of Q's; None if not transitive or abelian."""
+    def _lift(self, q_images, transitive: bool) -> tuple[tuple[int, ...], ...] | None:
+        """Images of P's generators from those of Q's; None if abelian (or not transitive).
+
+        Transitivity is asked of the symmetric groups only: an intransitive image in S_n
+        is a product of images in the smaller S_k searched before it, while the orbits of
+        a subgroup of PSL(2, p) may be longer than any symmetric group searched.
+        """
         degree = len(q_images[0])
         inverses = [_inv(p) for p in q_images]
         assert self._words is not None
@@ -490,7 +500,25 @@ class QuotientFamily:
                 if p[i] not in orbit:
                     orbit.add(p[i])
                     frontier.append(p[i])
-        return tuple(images) if len(orbit) == degree else None
+        return tuple(images) if len(orbit) == degree or not transitive else None
+
+
+@lru_cache(maxsize=len(SOURCES))
+def _elements(name: str) -> list[tuple[int, ...]]:
+    """Return every element of the source group ``name`` ('S5', 'PSL(2,7)'), sorted."""
+    if name.startswith("PSL(2,"):
+        return permutation_group(psl2(int(name[6:-1])).group.generators)
+    return permutation_group(name)
+
+
+def _target_order(name: str) -> int:
+    """Return the order of the target group ``name`` ('S4': 24, 'PSL(2,7)': 168)."""
+    if name.startswith("PSL(2,"):
+        p = int(name[6:-1])
+        return p * (p * p - 1) // 2
+    if name[:1] in "SA" and name[1:].isdigit():
+        return factorial(int(name[1:])) // (2 if name[0] == "A" else 1)
+    raise UnknownGroupError(f"unknown target group {name!r}")
 
 
 def _commute(p, q) -> bool:

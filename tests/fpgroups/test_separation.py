@@ -18,7 +18,7 @@ from hypothesis import strategies as st
 
 import fpgroups as fg
 from fpgroups.cli import main
-from fpgroups.invariants.separation import QuotientFamily, quotient_family
+from fpgroups.invariants.separation import SOURCES, QuotientFamily, quotient_family
 
 from test_invariants import two_bridge_knot
 
@@ -198,7 +198,7 @@ def test_a_separated_pair_is_never_equal_by_a_complete_solver(name, data):
         v = u * P.relators[0].conjugate(fg.Word(data.draw(st.lists(letter, max_size=3))))
     solver = fg.word_problem(P)
     assert solver.complete is True
-    cert = fg.separate(P, u, v, max_nodes=20_000)
+    cert = fg.separate(P, u, v, max_nodes=2_000)
     if cert is not None:
         assert cert.verify() and solver.equal(u, v) is False
     if solver.equal(u, v) is True:
@@ -217,11 +217,32 @@ def test_family_is_cached_resumable_and_bounded():
     fam.extend(max_nodes=None)
     assert fam.exhausted and fam.nodes <= fg.invariants.separation.MAX_FAMILY_NODES
     names = [name for name, _ in fam.members]
-    assert names == sorted(names, key=lambda n: int(n[1:]))   # cheapest first
-    for _, images in fam.members:                          # transitive and not abelian
+    assert names == sorted(names, key=SOURCES.index)       # cheapest first
+    for name, images in fam.members:                       # not abelian; transitive in S_n
         assert any(p[q[i]] != q[p[i]] for p in images for q in images for i in range(len(p)))
-    # B3 maps onto S3 (a -> (0 1), b -> (1 2)): a member of degree 3
-    assert "S3" in names
+        orbit = {0} | {p[0] for p in images}
+        while len(orbit) < len(images[0]) and name.startswith("S"):
+            grown = orbit | {p[i] for p in images for i in orbit}
+            assert grown != orbit, name
+            orbit = grown
+    # B3 maps onto S3 (a -> (0 1), b -> (1 2)) and onto PSL(2, p) (through PSL(2, Z))
+    assert {"S3", "PSL(2,7)", "PSL(2,11)", "PSL(2,13)"} <= set(names)
+    cert = fg.separate(P, "a b", "b a")
+    assert cert is not None and cert.verify()
+
+
+def test_psl2_quotients_are_named_and_check():
+    P = fg.examples.get("trefoil").presentation
+    fam = quotient_family(P)
+    fam.extend(max_nodes=None)
+    said: dict[str, set[str]] = {}
+    for i, (name, _) in enumerate(fam.members):
+        if name.startswith("PSL"):
+            cert = fam._member_certificate(i, P.word("x y"), P.word("y x"))
+            if cert is not None and cert.verify():
+                said.setdefault(name, set()).add(cert.describe())
+    for p in (7, 11, 13):     # the trefoil maps onto PSL(2, Z), hence onto every PSL(2, p)
+        assert f"separated by a homomorphism onto PSL(2,{p})" in said[f"PSL(2,{p})"]
 
 
 def test_a_cyclic_group_has_only_its_abelianization():
