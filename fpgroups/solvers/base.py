@@ -7,7 +7,8 @@ much its answers are worth:
   normal forms), so normal forms can be hashed and compared directly.
 - ``complete``: True when ``is_identity``/``equal`` decide the word problem (a ``False``
   answer is then a proof of inequality); False or None when not known to be complete, in
-  which case a negative answer is returned as ``None`` ("not shown"), never as ``False``.
+  which case a negative answer is ``None`` ("not shown"), unless a separating quotient
+  proves it (below): never a bare ``False``.
 - ``method``: the algorithm ('free', 'dehn', 'knuth-bendix', ...).
 - ``certificate``: the evidence for ``complete`` (a theorem's name, a confluent system...).
 
