@@ -47,6 +47,10 @@ from .dehn import DehnSearch, DehnSolver, check_dehn, small_cancellation
 # 4: coset enumeration (Todd-Coxeter), orders, the finite solver (issue 16, parts 1-2)
 from .cosets import CosetCertificate, CosetEnumeration, CosetTable, enumerate_cosets
 from .errors import EnumerationBudgetError
+# 4: subgroups of finite index (issue 16 parts 3-4: low-index search, Reidemeister-Schreier)
+from .errors import InvalidPermutationActionError
+from .subgroups import (LowIndexSearch, Subgroup, SubgroupPresentation, count_subgroups,
+                        low_index_subgroups, subgroup_presentation)
 # 5: recognition
 from .recognition import Recognition, RecognitionSearch, recognize
 # 2 and 5: permutation groups and naming finite groups (issue 16, parts 5-6)
@@ -94,6 +98,9 @@ __all__ = [
     # coset enumeration, orders, the finite solver (issue 16, parts 1-2)
     "CosetEnumeration", "CosetTable", "CosetCertificate", "enumerate_cosets",
     "EnumerationBudgetError",
+    # subgroups of finite index (issue 16 parts 3-4: low-index search, Reidemeister-Schreier)
+    "InvalidPermutationActionError", "LowIndexSearch", "Subgroup", "SubgroupPresentation",
+    "count_subgroups", "low_index_subgroups", "subgroup_presentation",
     # separation certificates (issue 14.1)
     "Decision", "SeparatingQuotient", "QuotientFamily", "Separator", "separate",
     "quotient_family", "abelianization_map",
