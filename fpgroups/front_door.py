@@ -24,8 +24,9 @@ verdict, or a separating quotient), and None only when neither is found within t
 budget. A solver that is not complete gets a separation oracle
 (:class:`~fpgroups.invariants.separation.Separator`, ``separation=True``): when its own
 method leaves an answer open it looks for a homomorphism to an abelian or finite group
-that separates the words (the abelianization, then S3..S7; the quotients found are cached
-per presentation), and answers False with that certificate (``solver.decide(u, v)``
+that separates the words (the abelianization, then the transitive actions of degree <= 7
+and PSL(2, p) for p = 7, 11, 13; the quotients found are cached per presentation), and
+answers False with that certificate (``solver.decide(u, v)``
 returns it, ``solver.decided(u, v)`` tells whether an answer carries one). Its
 ``complete`` stays what it is.
 

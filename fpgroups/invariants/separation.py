@@ -3,13 +3,15 @@
 Two words whose images under a homomorphism differ are different elements of the group:
 the homomorphism is the proof. :func:`separate` looks for one, cheapest first, within a
 budget: the abelianization (the Smith-form map onto ``Z/d1 x ... x Z^r``, exact for every
-abelian quotient), then homomorphisms to the symmetric groups ``S3 .. S7`` up to
-conjugacy (:func:`~fpgroups.invariants.quotients.homomorphism_search`, the backtracking of
+abelian quotient), then the transitive actions of degree <= 7 (the coset actions of the
+subgroups of index <= 7, from Sims' low-index search, :mod:`fpgroups.subgroups`: every
+homomorphism to ``S_n``, ``n <= 7``, up to conjugacy, that is not a product of smaller
+ones), then homomorphisms to PSL(2, 7), PSL(2, 11), PSL(2, 13) up to conjugacy
+(:func:`~fpgroups.invariants.quotients.homomorphism_search`, the backtracking of
 :func:`~fpgroups.count_homomorphisms`). The homomorphisms found are kept per presentation
 (:class:`QuotientFamily`, cached), so later words are checked against them at once and the
-search resumes where it stopped. Only transitive, non-abelian images are kept: an
-intransitive one separates two words only if one of its orbits (a smaller symmetric group,
-searched before) does, and an abelian one only if the abelianization does.
+search resumes where it stopped. Only non-abelian images are kept: an abelian one
+separates two words only if the abelianization does.
 
 A :class:`SeparatingQuotient` checks itself (:meth:`SeparatingQuotient.verify`) by
 evaluating every relator and both words with its own, simple code.
@@ -44,7 +46,7 @@ import time
 from collections import OrderedDict
 from collections.abc import Iterator
 from dataclasses import dataclass, field
-from functools import lru_cache
+from functools import lru_cache, partial
 from math import factorial
 from typing import Any
 
@@ -54,17 +56,23 @@ from ..presentation import Presentation, WordInput
 from ..tietze.simplification import simplify as _simplify
 from ..words import Word
 from .abelian import _require_presentation, abelianization_map
+from ..subgroups.low_index import LowIndexSearch
 from .quotients import TICK_NODES, _closure, _inv, homomorphism_search, permutation_group
 
 __all__ = ["SeparatingQuotient", "QuotientFamily", "Separator", "separate", "quotient_family",
            "SOURCES", "MAX_MEMBERS", "MAX_FAMILY_NODES"]
 
-#: The permutation groups searched, cheapest (smallest) first: the symmetric groups up to
-#: S7 (a homomorphism to any subgroup of S_n, A_n and PSL(2, 5) = A5 among them, is found
-#: in S_n) and PSL(2, p) for p = 7, 11, 13 on the projective line (from
-#: :func:`fpgroups.permgroups.psl2`; PSL(2, 7) also lies in S7, but is 30 times smaller).
-SOURCES: tuple[str, ...] = ("S3", "S4", "S5", "PSL(2,7)", "PSL(2,11)", "S6", "PSL(2,13)",
-                            "S7")
+#: The sources of permutation quotients, cheapest first: the transitive actions of degree
+#: <= 7 (on the cosets of the subgroups of index <= 7, Sims' low-index search: every
+#: homomorphism to S_n for n <= 7 that is not a product of smaller ones, A_n and
+#: PSL(2, 5) = A5 among the images, up to conjugacy), then PSL(2, p) for p = 7, 11, 13 on
+#: the projective line (from :func:`fpgroups.permgroups.psl2`, searched element by
+#: element: its actions have degree 8, 12 and 14).
+SOURCES: tuple[str, ...] = ("index<=7", "PSL(2,7)", "PSL(2,11)", "PSL(2,13)")
+
+#: Most members one source adds (then the next source gets its turn): a free-ish group
+#: has thousands of subgroups of index <= 7.
+SOURCE_MEMBERS = 600
 
 #: Most homomorphisms kept per presentation (each word check evaluates all of them).
 MAX_MEMBERS = 2_000
@@ -319,8 +327,9 @@ class QuotientFamily:
         The abelianization map (:func:`~fpgroups.invariants.abelian.abelianization_map`),
         once computed.
     members : list of (str, tuple of permutations)
-        Transitive, non-abelian homomorphisms to the groups of :data:`SOURCES`, one per
-        conjugacy class: the target's name and the images of ``presentation``'s generators.
+        Non-abelian homomorphisms from the sources of :data:`SOURCES`, one per conjugacy
+        class: the target's name ('S5', 'PSL(2,7)') and the images of ``presentation``'s
+        generators.
     nodes : int
         Search nodes spent so far.
     exhausted : bool
@@ -345,6 +354,7 @@ class QuotientFamily:
         self._sources = iter(SOURCES)
         self._search: Iterator[Any] | None = None
         self._source = ""
+        self._from_source = 0
         self._words: list[Word] | None = None   # generators of P written in the simplified Q
 
     # -- checking words ----------------------------------------------------------------
@@ -376,17 +386,15 @@ class QuotientFamily:
         """Return the images of ``w`` under the abelianization and every member (a key).
 
         Words with different keys are different elements (a certificate is
-        :meth:`separate`'s); the abelianization must be computed (it is after any
-        :meth:`separate` or :meth:`extend` call).
+        :meth:`separate`'s).
         """
-        out: list[tuple[int, ...]] = []
-        if self.abelian is not None:
-            out.append(self._abelian_image(w))
+        out: list[tuple[int, ...]] = [self._abelian_image(w)]
         out.extend(self._member_image(i, w) for i in range(len(self.members)))
         return tuple(out)
 
     def _abelian_image(self, w: Word) -> tuple[int, ...]:
-        assert self.abelian is not None
+        if self.abelian is None:
+            self.abelian = abelianization_map(self.presentation)
         moduli, images = self.abelian
         sums = [0] * len(moduli)
         for g, e in enumerate(w.exponent_sums(self.presentation.n_generators)):
@@ -441,20 +449,20 @@ class QuotientFamily:
                 if not self._source:
                     self.exhausted = True
                     return
-                self._search = homomorphism_search(self._Q, _elements(self._source))
+                self._search = _stream(self._Q, self._source)
+                self._from_source = 0
             found = next(self._search, _DONE)
-            if found is _DONE:
+            if found is _DONE or self._from_source >= SOURCE_MEMBERS:
                 self._search = None
                 continue
             if found is None:
                 self.nodes += TICK_NODES
                 continue
-            images, _, least = found
-            if not least:
-                continue
-            member = self._lift(images, transitive=self._source.startswith("S"))
+            name, images = found
+            member = self._lift(images)
             if member is not None:
-                self.members.append((self._source, member))
+                self._from_source += 1
+                self.members.append((name, member))
                 self._inverses.append(tuple(_inv(p) for p in member))
                 yield len(self.members) - 1
         if self.nodes >= MAX_FAMILY_NODES or len(self.members) >= MAX_MEMBERS:
@@ -474,33 +482,55 @@ class QuotientFamily:
                        for g in range(1, P.n_generators + 1)]
         return True
 
-    def _lift(self, q_images, transitive: bool) -> tuple[tuple[int, ...], ...] | None:
-        """Images of P's generators from those of Q's; None if abelian (or not transitive).
-
-        Transitivity is asked of the symmetric groups only: an intransitive image in S_n
-        is a product of images in the smaller S_k searched before it, while the orbits of
-        a subgroup of PSL(2, p) may be longer than any symmetric group searched.
-        """
+    def _lift(self, q_images) -> tuple[tuple[int, ...], ...] | None:
+        """Images of P's generators from those of Q's; None if the image is abelian."""
         degree = len(q_images[0])
         inverses = [_inv(p) for p in q_images]
-        assert self._words is not None
+        if all(_commute(p, q) for p in q_images for q in q_images):
+            return None
         images = []
-        for w in self._words:
+        for w in self._words or ():
             acc = tuple(range(degree))
             for x in w.letters:
                 p = q_images[x - 1] if x > 0 else inverses[-x - 1]
                 acc = tuple(p[j] for j in acc)
             images.append(acc)
-        if all(_commute(p, q) for p in q_images for q in q_images):
-            return None
-        orbit, frontier = {0}, [0]
-        while frontier:
-            i = frontier.pop()
-            for p in q_images:
-                if p[i] not in orbit:
-                    orbit.add(p[i])
-                    frontier.append(p[i])
-        return tuple(images) if len(orbit) == degree or not transitive else None
+        return tuple(images)
+
+
+def _stream(Q: Presentation, source: str) -> Iterator[tuple[str, Any] | None]:
+    """Yield ``(target name, images of Q's generators)`` per homomorphism of a source.
+
+    ``None`` is yielded after about :data:`TICK_NODES` units of work (search nodes, or
+    low-index branches), so the caller keeps its budget and can resume later.
+
+    ``'index<=n'``: Sims' low-index search (:class:`fpgroups.subgroups.LowIndexSearch`);
+    each conjugacy class of subgroups of index ``k <= n`` is a transitive action on its
+    ``k`` cosets, a homomorphism to ``S_k`` (every transitive one, up to conjugacy: an
+    intransitive image in ``S_n`` is a product of transitive ones of smaller degree).
+    A group name: the homomorphisms into it up to conjugacy
+    (:func:`~fpgroups.invariants.quotients.homomorphism_search`).
+    """
+    if source.startswith("index<="):
+        search = LowIndexSearch(Q, int(source[7:]))
+        seen = 0
+        def found_more(runner: LowIndexSearch, seen: int = 0) -> bool:
+            return len(runner.subgroups) > seen
+
+        while True:
+            search.run_until(partial(found_more, seen=seen), max_steps=TICK_NODES)
+            for H in search.subgroups[seen:]:
+                if H.index > 1:
+                    yield f"S{H.index}", H.permutations
+            seen = len(search.subgroups)
+            if search.finished:
+                return
+            yield None
+    for found in homomorphism_search(Q, _elements(source)):
+        if found is None:
+            yield None
+        elif found[2]:                      # least among its conjugates
+            yield source, found[0]
 
 
 @lru_cache(maxsize=len(SOURCES))
