@@ -262,7 +262,13 @@ def test_without_a_confluent_system_the_solver_is_incomplete_and_warns():
         s = K.solver(budget=0.2)
     assert s.method == "dehn" and s.complete is None
     assert all(s.is_identity(rel) is True for rel in K.presentation.relators)
-    assert s.is_identity(Word([1])) is None                 # never a False it cannot prove
+    # never a False it cannot prove: the one it gives carries a separating quotient
+    # (a region generator is nontrivial in the abelianization Z; issue 14.1)
+    d = s.decide(Word([1]))
+    assert d.value is False and d.by == "separation" and d.certificate.verify()
+    with pytest.warns(fg.IncompleteSolverWarning):
+        bare = fg.word_problem(K.presentation, budget=0.2, separation=False)
+    assert bare.is_identity(Word([1])) is None
 
 
 def test_typed_errors():
