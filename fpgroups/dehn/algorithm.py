@@ -199,6 +199,13 @@ class DehnSolver(Solver):
     def _reduce(self, word: Word) -> Word:
         return Word._from_reduced(tuple(self._automaton.run(word.letters, None)))
 
+    def _triviality_proof(self, word: Word) -> DehnReduction | None:
+        """Return the traced reduction of ``word`` to the empty word (its proof), or None."""
+        reduction = self.reduce(word, trace=True)
+        if isinstance(reduction, DehnReduction) and not reduction.output:
+            return reduction
+        return None
+
     def reduce(self, w: WordInput, trace: bool = False) -> Word | DehnReduction:
         """Dehn-reduce ``w``; with ``trace=True`` return a :class:`DehnReduction` with proof.
 

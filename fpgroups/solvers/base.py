@@ -65,8 +65,11 @@ class Decision:
     value : bool or None
         True: proven equal; False: proven different; None: not decided.
     certificate : Any
-        For True, how it was proven (``'reduced to the empty word by <method>'``, or
-        ``'equal normal forms of <method>'``); for False, either the complete solver's
+        For True, how it was proven: an explicit proof where the solver gives one (Dehn's
+        algorithm: a :class:`~fpgroups.dehn.algorithm.DehnReduction`, whose ``check()``
+        re-checks its product of conjugates of relators), else a description
+        (``'reduced to the empty word by <method>'``, ``'equal normal forms of
+        <method>'``); for False, either the complete solver's
         ``certificate`` (``by`` is its method) or a :class:`fpgroups.SeparatingQuotient`
         (``by`` is ``'separation'``; re-check it with its ``verify()``); None for None.
     by : str
@@ -83,6 +86,10 @@ class Decision:
             return "None (neither a proof of equality nor a separating quotient was found)"
         if self.by == "separation":
             return f"{self.value} ({self.certificate.describe()})"
+        if self.value and not isinstance(self.certificate, str):
+            n = len(self.certificate.proof.factors)
+            return (f"True (reduced to the empty word by {self.by!r}, with an explicit proof: "
+                    f"a product of {n} conjugate{'s' if n != 1 else ''} of relators)")
         if self.value:
             return f"True ({self.certificate})"
         return f"False (decided by the complete solver {self.by!r})"
@@ -162,21 +169,30 @@ class Solver(ABC):
     def decide(self, u: WordInput, v: WordInput = ()) -> Decision:
         """Decide ``u == v`` (``v`` defaults to the empty word) and return the evidence.
 
-        The solver's own method first (True with its reduction; False when complete), then,
-        when that leaves the answer open, the separation oracle (False with a separating
-        quotient); else ``Decision(None)``.
+        The solver's own method first (True with its reduction: an explicit proof, a
+        product of conjugates of relators, where the solver gives one, as Dehn's algorithm
+        does; False when complete), then, when that leaves the answer open, the separation
+        oracle (False with a separating quotient); else ``Decision(None)``.
 
         Examples
         --------
-        >>> import fpgroups as fg
-        >>> s = fg.word_problem(fg.examples.get("figure_eight").presentation)
+        >>> import fpgroups as fg, warnings
+        >>> with warnings.catch_warnings():       # IncompleteSolverWarning: no confluent system
+        ...     warnings.simplefilter("ignore")
+        ...     s = fg.word_problem(fg.examples.get("figure_eight").presentation)
         >>> s.complete is True, s.decide("a").describe()
         (False, 'False (separated by the abelianization Z)')
         """
+        return self._decide(u, v, proofs=True)
+
+    def _decide(self, u: WordInput, v: WordInput, proofs: bool) -> Decision:
         P = self.presentation
         uw, vw = P.word(u), P.word(v)
         value = self._equal(uw, vw)
         if value is True:
+            proof = self._triviality_proof(uw * vw.inverse()) if proofs else None
+            if proof is not None:
+                return Decision(True, proof, self.method)
             how = "equal normal forms of" if self.canonical and self.complete is True \
                 else "reduced to the empty word by"
             return Decision(True, f"{how} {self.method!r}", self.method)
@@ -190,15 +206,22 @@ class Solver(ABC):
 
     def decided(self, u: WordInput, v: WordInput = ()) -> bool:
         """Tell whether ``u == v`` gets an answer that carries a certificate (not None)."""
-        return self.decide(u, v).value is not None
+        return self._decide(u, v, proofs=False).value is not None
 
     def is_identity(self, w: WordInput) -> bool | None:
         """Return True if ``w`` is proven trivial; False only if proven nontrivial; else None."""
-        return self.decide(w).value
+        return self._decide(w, (), proofs=False).value
 
     def equal(self, u: WordInput, v: WordInput) -> bool | None:
         """Return True if proven ``u == v``; False only if proven ``u != v``; else None."""
-        return self.decide(u, v).value
+        return self._decide(u, v, proofs=False).value
+
+    def _triviality_proof(self, word: Word) -> Any:
+        """Return an explicit proof that ``word`` (shown trivial) is trivial, or None.
+
+        A subclass that can write one (a product of conjugates of relators) overrides it.
+        """
+        return None
 
     def _equal(self, uw: Word, vw: Word) -> bool | None:
         """Return the solver's own answer to ``uw == vw`` (no separation oracle).

@@ -283,6 +283,18 @@ def test_complete_solvers_decide_by_themselves_and_incomplete_ones_get_the_oracl
     assert clone.decide("a").value is False
 
 
+def test_true_from_dehn_carries_an_explicit_proof_that_checks():
+    P = GROUPS["4_1"]
+    s = _solver(P)
+    u = P.word("a b") * P.relators[1].conjugate(P.word("c")) * P.word("d")
+    d = s.decide(u, "a b d")
+    assert d.value is True and d.by == "dehn"
+    d.certificate.check()                               # raises unless the proof is right
+    assert d.certificate.input == u * P.word("a b d").inverse()
+    assert "explicit proof" in d.describe()
+    assert s.equal(u, "a b d") is True                  # the same answer, without the proof
+
+
 def test_decision_describes_itself():
     s = _solver(GROUPS["4_1"])
     assert s.decide("a").describe() == "False (separated by the abelianization Z)"
@@ -296,6 +308,10 @@ def test_cli_equal_prints_the_kind_of_certificate(capsys):
     assert capsys.readouterr().out.startswith("False (separated by a homomorphism")
     assert main(["equal", "trefoil", "x y x", "y x y"]) == 0
     assert capsys.readouterr().out.startswith("True")
+    assert main(["equal", "figure_eight", "d a b^-1 a^-1 b", "b", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["value"] is True and data["certificate"]["kind"] == "proof of equality"
+    assert data["certificate"]["factors"] == [{"conjugator": "1", "relator": 0, "exponent": 1}]
 
 
 def test_cli_equal_json_gives_a_certificate_that_checks(capsys):

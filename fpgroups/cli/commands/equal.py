@@ -41,6 +41,12 @@ def run(args) -> int:
         certificate = cert.to_dict()
     elif decision.value is None:
         certificate = None
+    elif decision.value and not isinstance(cert, str):
+        cert.check()       # the explicit proof: a product of conjugates of relators
+        certificate = {"kind": "proof of equality", "method": decision.by,
+                       "factors": [{"conjugator": P.format(f.conjugator),
+                                    "relator": f.relator, "exponent": f.exponent}
+                                   for f in cert.proof.factors]}
     elif decision.value:
         certificate = {"kind": "proof of equality", "description": cert}
     else:
