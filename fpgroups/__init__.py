@@ -53,8 +53,17 @@ from .subgroups import (LowIndexSearch, Subgroup, SubgroupPresentation, count_su
                         low_index_subgroups, subgroup_presentation)
 # 5: recognition
 from .recognition import Recognition, RecognitionSearch, recognize
+# 2 and 5: permutation groups and naming finite groups (issue 16, parts 5-6)
+from . import permgroups
+from .permgroups import PermutationGroup, StandardGroup
+from .errors import GroupTooLargeError, InvalidPermutationError
+from .recognition import FiniteRecognition, recognize_finite
 # 6: the front door
 from .front_door import word_problem
+# separation certificates (issue 14.1): answers with evidence (layer 3), quotients (layer 4)
+from .solvers import Decision
+from .invariants import (QuotientFamily, SeparatingQuotient, Separator, abelianization_map,
+                         quotient_family, separate)
 
 try:
     __version__ = _version("fpgroups")
@@ -83,10 +92,16 @@ __all__ = [
     "recognize", "Recognition", "word_problem",
     # the runners (fpgroups._runner.Runner: run_for, run_until, finished, stopped_by)
     "Runner", "OrderingRace", "DehnSearch", "RecognitionSearch",
+    # permutation groups and naming finite groups (issue 16, parts 5-6)
+    "permgroups", "PermutationGroup", "StandardGroup", "GroupTooLargeError",
+    "InvalidPermutationError", "FiniteRecognition", "recognize_finite",
     # coset enumeration, orders, the finite solver (issue 16, parts 1-2)
     "CosetEnumeration", "CosetTable", "CosetCertificate", "enumerate_cosets",
     "EnumerationBudgetError",
     # subgroups of finite index (issue 16 parts 3-4: low-index search, Reidemeister-Schreier)
     "InvalidPermutationActionError", "LowIndexSearch", "Subgroup", "SubgroupPresentation",
     "count_subgroups", "low_index_subgroups", "subgroup_presentation",
+    # separation certificates (issue 14.1)
+    "Decision", "SeparatingQuotient", "QuotientFamily", "Separator", "separate",
+    "quotient_family", "abelianization_map",
 ]

@@ -148,6 +148,12 @@ class DehnSolver(Solver):
     hypothesis : str or None
         The caller's unproven hypothesis, recorded (never reported as ``complete``).
 
+    Notes
+    -----
+    ``is_identity(w)`` is True when Dehn's algorithm reduces ``w`` to the empty word;
+    False only when the solver is complete, or when a separation oracle (attached by the
+    front door) finds a quotient in which ``w`` is nontrivial; None otherwise.
+
     Examples
     --------
     >>> import fpgroups as fg
@@ -192,6 +198,13 @@ class DehnSolver(Solver):
 
     def _reduce(self, word: Word) -> Word:
         return Word._from_reduced(tuple(self._automaton.run(word.letters, None)))
+
+    def _triviality_proof(self, word: Word) -> DehnReduction | None:
+        """Return the traced reduction of ``word`` to the empty word (its proof), or None."""
+        reduction = self.reduce(word, trace=True)
+        if isinstance(reduction, DehnReduction) and not reduction.output:
+            return reduction
+        return None
 
     def reduce(self, w: WordInput, trace: bool = False) -> Word | DehnReduction:
         """Dehn-reduce ``w``; with ``trace=True`` return a :class:`DehnReduction` with proof.
@@ -259,13 +272,6 @@ class DehnSolver(Solver):
         if not trace:
             return core
         return DehnReduction(word, core, conj, tuple(steps), proof, self.presentation)
-
-    def is_identity(self, w: WordInput) -> bool | None:
-        """Return True if Dehn reduces ``w`` to the empty word, else False or None.
-
-        False only when the solver is complete; otherwise None.
-        """
-        return super().is_identity(w)
 
     def long_subword(self, w: WordInput) -> tuple[int, int] | None:
         """``(start, length)`` of a more-than-half relator subword of ``w``, or None.
