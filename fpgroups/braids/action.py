@@ -28,8 +28,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 from numbers import Integral
 
-from .errors import InvalidWordError
-from .words import Word
+from ..errors import InvalidWordError
+from ..words import Word
 
 __all__ = ["artin_action", "braid_is_trivial", "braid_permutation", "artin_generator_braid"]
 
