@@ -9,6 +9,7 @@ one.
 
 from .base import FreeSolver, IncompleteSolverWarning, IsomorphicSolver, Solver
 from .direct_product import DirectProductSolver, direct_product_presentation
+from .braid import BraidSolver
 
 __all__ = ["Solver", "FreeSolver", "IsomorphicSolver", "IncompleteSolverWarning",
-           "DirectProductSolver", "direct_product_presentation"]
+           "DirectProductSolver", "direct_product_presentation", "BraidSolver"]
