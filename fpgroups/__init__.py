@@ -48,6 +48,10 @@ from .dehn import DehnSearch, DehnSolver, check_dehn, small_cancellation
 from .recognition import Recognition, RecognitionSearch, recognize
 # 6: the front door
 from .front_door import word_problem
+# Garside braid solver (issue 14 part 2; layers 2, 3, 5): normal forms, B_n/P_n solver, naming
+from .braids import LeftNormalForm, left_normal_form
+from .solvers import BraidSolver
+from .recognition import recognize_braid_group
 
 try:
     __version__ = _version("fpgroups")
@@ -76,4 +80,6 @@ __all__ = [
     "recognize", "Recognition", "word_problem",
     # the runners (fpgroups._runner.Runner: run_for, run_until, finished, stopped_by)
     "Runner", "OrderingRace", "DehnSearch", "RecognitionSearch",
+    # Garside braid solver (issue 14 part 2)
+    "LeftNormalForm", "left_normal_form", "BraidSolver", "recognize_braid_group",
 ]

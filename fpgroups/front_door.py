@@ -5,6 +5,9 @@ The methods are tried in the order of :data:`METHODS` (a registry of named build
 
 1. ``standard-form``: a group recognized as ``Z^m x F_k`` gets linear-time normal forms
    through a verified isomorphism;
+1b. ``garside``: Artin's presentation of a braid group B_n or pure braid group P_n (up to
+   relabelling, as given or simplified) gets Garside's normal form
+   (:class:`~fpgroups.solvers.BraidSolver`), through a verified isomorphism;
 2. ``knuth-bendix``: an ordering search for a confluent rewriting system on the
    Tietze-simplified presentation, on P itself, and on the simplified one with a generator
    added (:class:`~fpgroups.rewriting.RewritingSolver`, through an
@@ -45,7 +48,7 @@ Examples
 >>> s.equal("a b b^-1", "a"), s.is_identity("a b")
 (True, False)
 >>> [name for name, _ in METHODS]
-['standard-form', 'knuth-bendix', 'dehn', 'dehn-incomplete']
+['standard-form', 'garside', 'knuth-bendix', 'dehn', 'dehn-incomplete']
 """
 
 from __future__ import annotations
@@ -62,6 +65,7 @@ from .errors import BudgetExceededError, FPGroupsError, SolverError
 from .homomorphism import set_default_decider
 from .invariants import abelian_invariants
 from .presentation import Presentation
+from .recognition import match_braid_group, recognize_braid_group
 from .recognition import recognize as _recognize
 from .rewriting import RewritingSolver
 from .rewriting.ordering_search import (
@@ -71,6 +75,7 @@ from .rewriting.ordering_search import (
     search_jobs,
 )
 from .solvers import (
+    BraidSolver,
     DirectProductSolver,
     FreeSolver,
     IncompleteSolverWarning,
@@ -301,6 +306,29 @@ def _direct_product_shape(name: str) -> tuple[int | None, int]:
     return int(match.group(1) or 1), int(match.group(2) or 0)
 
 
+def _garside_method(P: Presentation, **options) -> Solver | None:
+    """Garside's normal form when P is Artin's presentation of B_n or P_n (n >= 3).
+
+    Up to relabelling, as given or after the call's simplification
+    (:func:`~fpgroups.recognition.recognize_braid_group`, a cheap count check first); the
+    :class:`~fpgroups.solvers.BraidSolver` goes through the verified isomorphism.
+    """
+    try:
+        return BraidSolver(P)
+    except SolverError:
+        pass
+    shared = _shared_of(P, options)
+    simple = shared.simplified()
+    if match_braid_group(P, small=True) is None and (
+            simple is None or match_braid_group(simple[0], small=True) is None):
+        return None
+    found = recognize_braid_group(P, simplified=simple)
+    if found.name is None:
+        return None
+    inner = BraidSolver(found.standard, kind=found.name[0])
+    return IsomorphicSolver(P, found.iso, inner)
+
+
 def _knuth_bendix_method(P: Presentation, budget: float = 2.0, processes: int = 1,
                          **options) -> Solver | None:
     """Run one ordering search over three presentations side by side.
@@ -390,6 +418,7 @@ def _dehn_incomplete(P: Presentation, **options) -> Solver | None:
 #: ``build(P, **options)`` returns a Solver or None. The first solver returned wins.
 METHODS: list[tuple[str, Callable[..., Solver | None]]] = [
     ("standard-form", _standard_form_method),
+    ("garside", _garside_method),
     ("knuth-bendix", _knuth_bendix_method),
     ("dehn", _dehn_method),
     ("dehn-incomplete", _dehn_incomplete),

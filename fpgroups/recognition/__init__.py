@@ -5,6 +5,9 @@ matches standard forms, with a search over changes of generators; every name it 
 carries an isomorphism whose ``verify()`` passed.
 """
 
-from .search import Recognition, RecognitionSearch, recognize
+from .braid_groups import match_braid_group, recognize_braid_group
+from .result import Recognition
+from .search import RecognitionSearch, recognize
 
-__all__ = ["recognize", "Recognition", "RecognitionSearch"]
+__all__ = ["recognize", "Recognition", "RecognitionSearch", "recognize_braid_group",
+           "match_braid_group"]

@@ -3,7 +3,9 @@
 :func:`recognize` simplifies the presentation, then looks for a standard form: the
 trivial group, free groups, Z^m x F_n (relators: commutators of a central set of
 generators with all others), free products of cyclic groups, closed orientable surface
-groups and torus-knot groups ``<u, v | u^p = v^q>``. When the simplified presentation is
+groups, torus-knot groups ``<u, v | u^p = v^q>`` and Artin's presentations of the braid
+groups B_n and P_n for n >= 4 (:mod:`~fpgroups.recognition.braid_groups`; B_3 and P_3 keep
+the names ``T(2,3)`` and ``Z x F2``). When the simplified presentation is
 not of a standard form it searches changes of generators (Nielsen moves
 ``x -> x y^+-1``, ``x -> y^+-1 x``, each a pair of Tietze moves, e.g. the paper's
 ``p = cd, q = dac`` for the robots) that shorten the relators or turn them into
@@ -25,52 +27,22 @@ True
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from math import gcd
 
 from .._runner import OutOfBudget, Runner, deadline_after
-from ..errors import (BudgetExceededError, InvalidArgumentError, InvalidPresentationError,
-                     VerificationError)
+from ..errors import BudgetExceededError, InvalidArgumentError, InvalidPresentationError
 from ..examples import free_abelian_group, surface_group, torus_knot_group
 from ..homomorphism import Isomorphism
 from ..invariants.abelian import abelian_invariants
 from ..presentation import Presentation
-from ..tietze.moves import add_generator, eliminate_generator, relabel, replace_relator
+from ..tietze.moves import add_generator, eliminate_generator, relabel
 from ..tietze.simplification import simplify
 from ..words import Word
+from .braid_groups import match_braid_group, recognize_braid_group
+from .conform import conform
+from .result import Recognition
 
 __all__ = ["recognize", "Recognition", "RecognitionSearch"]
-
-
-@dataclass(frozen=True)
-class Recognition:
-    """The result of :func:`recognize`.
-
-    Attributes
-    ----------
-    name : str or None
-        ``'1'``, ``'Z'``, ``'F2'``, ``'Z^3'``, ``'Z x F2'``, ``'Z^2 x F3'``,
-        ``'Z/2 * Z/3'``, ``'surface genus 2'``, ``'T(2,3)'``...; None when not recognized.
-    standard : Presentation or None
-        The standard presentation of that group.
-    iso : Isomorphism or None
-        From the given presentation to ``standard``; already verified.
-    abelian_invariants : tuple
-    reason : str
-        How it was recognized, or why not.
-    """
-
-    name: str | None
-    standard: Presentation | None
-    iso: Isomorphism | None
-    abelian_invariants: tuple = ()
-    reason: str = ""
-    verification: object = field(default=None, compare=False)
-
-    @property
-    def recognized(self) -> bool:
-        """True when a name was found (and its isomorphism verified)."""
-        return self.name is not None
 
 
 def recognize(P: Presentation, depth: int = 3, beam: int = 12, max_nodes: int = 600, *,
@@ -107,6 +79,8 @@ def recognize(P: Presentation, depth: int = 3, beam: int = 12, max_nodes: int = 
     'Z/2 * Z/3'
     """
     deadline_after(max_seconds)     # a bad budget is refused before any work
+    if isinstance(P, Presentation) and match_braid_group(P) is not None:
+        return recognize_braid_group(P, small=False)    # Artin's B_n, P_n (n >= 4) as given
     search = RecognitionSearch(P, depth, beam, max_nodes)
     search.run(max_seconds=max_seconds)
     if search.result is None:       # stopped by the budget
@@ -216,7 +190,7 @@ class RecognitionSearch(Runner):
             found = _match(Q)
             if found is not None:
                 name, standard, order, signs = found
-                final = _conform(Q, iso, order, signs, standard)
+                final = conform(Q, iso, order, signs, standard)
                 record = final.verify()
                 how = "simplification" if self.level == 0 else \
                     f"{self.level} Nielsen move(s)"
@@ -284,7 +258,8 @@ def _match(Q: Presentation):
     if not rels:
         name = "1" if n == 0 else "Z" if n == 1 else f"F{n}"
         return name, Presentation.free(n), list(range(1, n + 1)), [1] * n
-    return _match_commutators(Q) or _match_powers(Q) or _match_surface(Q) or _match_torus(Q)
+    return (_match_commutators(Q) or _match_powers(Q) or _match_surface(Q) or _match_torus(Q)
+            or match_braid_group(Q))
 
 
 def _match_commutators(Q: Presentation):
@@ -380,24 +355,6 @@ def _match_torus(Q: Presentation):
         return f"T({p},{q})", Presentation(standard.generators, standard.relators), \
             [abs(x), abs(y)], [1 if x > 0 else -1, -1 if y > 0 else 1]
     return None
-
-
-def _conform(Q, iso, order, signs, standard) -> Isomorphism:
-    """Relabel Q onto the standard generators, then write its relators exactly."""
-    R, step = relabel(Q, order, signs, standard.generators)
-    iso = iso.then(step)
-    keys = [r.cyclic_normal_form() for r in R.relators]
-    rel_order = [keys.index(s.cyclic_normal_form()) for s in standard.relators]
-    R, step = relabel(R, relator_order=rel_order)
-    iso = iso.then(step)
-    for k, s in enumerate(standard.relators):
-        if R.relators[k] != s:
-            R, step = replace_relator(R, k, s)
-            iso = iso.then(step)
-    if R != standard:   # the moves above reach it by construction; never return a wrong map
-        raise VerificationError(f"internal error: the moves reached {R}, not {standard}",
-                                check="recognize")
-    return iso
 
 
 # -- changes of generators ---------------------------------------------------------------------
