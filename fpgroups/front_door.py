@@ -317,11 +317,11 @@ def _garside_method(P: Presentation, **options) -> Solver | None:
         return BraidSolver(P)
     except SolverError:
         pass
-    shared = _shared_of(P, options)
-    simple = shared.simplified()
-    if match_braid_group(P, small=True) is None and (
-            simple is None or match_braid_group(simple[0], small=True) is None):
-        return None
+    simple = None
+    if match_braid_group(P, small=True) is None:     # as given, else after simplification
+        simple = _shared_of(P, options).simplified()
+        if simple is None or match_braid_group(simple[0], small=True) is None:
+            return None
     found = recognize_braid_group(P, simplified=simple)
     if found.name is None:
         return None
