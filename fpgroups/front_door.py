@@ -99,6 +99,11 @@ def word_problem(P: Presentation, budget: float = 2.0, *, processes: int = 1,
        (the robots' group is ``Z x F2``) gets linear-time normal forms through the
        verified isomorphism (:class:`~fpgroups.solvers.direct_product.DirectProductSolver`,
        ``method='standard-form'``, canonical and complete). ``recognize=False`` skips it.
+    1c. Artin's presentation of a braid group B_n or a pure braid group P_n (n >= 3), up to
+       relabelling, as given or after simplification
+       (:func:`~fpgroups.recognition.recognize_braid_group`): Garside's normal form
+       (:class:`~fpgroups.solvers.BraidSolver`, ``method='garside'``, canonical and
+       complete), through the verified isomorphism. ``recognize=False`` skips it too.
     2. Simplify by Tietze moves (tracked isomorphism ``iso: P -> Q``), search orderings for
        a confluent rewriting system of Q (then of P itself, then of Q with one generator
        added by a Tietze move); on success a :class:`RewritingSolver`, through ``iso``
@@ -127,7 +132,8 @@ def word_problem(P: Presentation, budget: float = 2.0, *, processes: int = 1,
     cache : bool
         Reuse a cached complete solver for an equal presentation (default True).
     recognize : bool
-        Try the standard-form solver of a recognized ``Z^m x F_k`` first (default True).
+        Try the standard-form solver of a recognized ``Z^m x F_k`` and Garside's normal form
+        of a recognized B_n or P_n first (default True).
 
     Raises
     ------
@@ -165,7 +171,7 @@ def word_problem(P: Presentation, budget: float = 2.0, *, processes: int = 1,
     if P.total_length() > _DEHN_FIRST_LETTERS:
         shared.dehn()   # the fallback, linear in the relators: built first, inside the budget
     for name, build in METHODS:
-        if name == "standard-form" and not recognize:
+        if name in ("standard-form", "garside") and not recognize:
             continue
         solver = build(P, budget=budget, processes=processes, simplify=simplify,
                        deadline=deadline, shared=shared, **options)

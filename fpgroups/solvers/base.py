@@ -11,11 +11,13 @@ much its answers are worth:
 - ``method``: the algorithm ('free', 'dehn', 'knuth-bendix', ...).
 - ``certificate``: the evidence for ``complete`` (a theorem's name, a confluent system...).
 
-The front door :func:`word_problem` tries, in order: free reduction; Knuth-Bendix under an
-ordering search on the Tietze-simplified presentation, on P itself and on the simplified
-one with a generator added (:class:`RewritingSolver`, through an :class:`IsomorphicSolver`
-when the system is for another presentation); Dehn's algorithm when proven complete; and
-last Dehn's algorithm with ``complete=None`` and an :class:`IncompleteSolverWarning`.
+The front door :func:`word_problem` tries, in order: free reduction; the standard forms of
+recognized groups (``Z^m x F_k``; Garside's normal form for Artin's B_n and P_n);
+Knuth-Bendix under an ordering search on the Tietze-simplified presentation, on P itself
+and on the simplified one with a generator added (:class:`RewritingSolver`, through an
+:class:`IsomorphicSolver` when the system is for another presentation); Dehn's algorithm
+when proven complete; and last Dehn's algorithm with ``complete=None`` and an
+:class:`IncompleteSolverWarning`.
 
 Examples
 --------
