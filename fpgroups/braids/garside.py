@@ -21,7 +21,8 @@ to the front; the positive rest is multiplied in one simple factor at a time, ea
 factor left-weighted against the tail of the sequence (at most one pass from the right,
 stopping at the first pair that does not change), and factors equal to Δ leave through the
 front. Left-weighting a pair ``(A, B)`` moves the greatest left divisor of ``B`` that keeps
-``A`` simple (``∂A ∧ B``) into ``A``, found one crossing at a time from descent sets.
+``A`` simple (``∂A ∧ B``) into ``A``, found one crossing at a time from descent sets; the
+pairs met are cached (at most 2^15 of them, so memory stays bounded).
 
 Examples
 --------
@@ -267,7 +268,7 @@ class _Builder:
         return LeftNormalForm(len(self.identity), inf + self.deltas, tuple(self.factors))
 
 
-@lru_cache(maxsize=1 << 18)
+@lru_cache(maxsize=1 << 15)
 def _left_weight(a: Perm, b: Perm) -> tuple[Perm, Perm]:
     """Left-weight the pair of simple factors ``(a, b)``: return ``(a c, c^-1 b)``.
 

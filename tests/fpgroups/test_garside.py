@@ -246,10 +246,11 @@ def test_recognizes_disguised_artin_presentations(kind, n):
         assert r.name == f"{kind}{n}" and r.standard == P
         assert r.iso.source == Q and r.iso.verify().proven
         if (kind, n) == ("P", 3) and seed:
-            continue                        # P3 keeps its standard form Z x F2 (slower)
+            continue                        # P3's standard form Z x F2 is slower to find
         s = fg.word_problem(Q)
-        expected = "standard-form" if (kind, n) == ("P", 3) else "garside"
-        assert (s.method, s.complete, s.canonical) == (expected, True, True)
+        # P3 is Z x F2: standard form when its recognition ends within the budget
+        expected = {"standard-form", "garside"} if (kind, n) == ("P", 3) else {"garside"}
+        assert s.method in expected and s.complete is True and s.canonical is True
         assert all(s.is_identity(rel) for rel in Q.relators)
 
 
@@ -296,3 +297,10 @@ def test_front_door_through_an_isomorphism():
     assert s.equal("x y x", "y x y") and s.equal("y z", "z y")
     assert s.equal("x y", "y x") is False and s.is_identity("x z x^-1 z^-1") is False
     assert s.normal_form("x y x y^-1") == s.normal_form("y x")
+
+
+def test_catalogue_braid_groups_named_as_their_facts():
+    for name in ("B4", "P4"):
+        ex = fg.examples.get(name)
+        assert fg.recognize(ex.presentation).name == ex.facts["isomorphism_type"] == name
+    assert recognize_braid_group(fg.examples.get("B3").presentation).name == "B3"
