@@ -133,7 +133,7 @@ def match_braid_group(Q: Presentation, small: bool = False):
 def _shapes(Q: Presentation, small: bool) -> list[tuple[str, int]]:
     """Return the (kind, n) whose generator and relator counts Q has (n >= 3; >= 4 unless small)."""
     g, r = Q.n_generators, len(Q.relators)
-    if any(not w for w in Q.relators):
+    if any(not 4 <= len(w) <= 12 for w in Q.relators):   # Artin's relators: 4 to 12 letters
         return []
     low = 3 if small else 4
     out = []

@@ -181,6 +181,8 @@ class BraidSolver(Solver):
 def _identify(P: Presentation, kind: str | None) -> tuple[str, int] | None:
     """``(kind, n)`` when P has exactly Artin's relators of B_n or P_n, else None."""
     g = P.n_generators
+    if any(len(r) > 12 for r in P.relators):    # Artin's relators are short: a cheap refusal
+        return None
     given = {r.cyclic_normal_form() for r in P.relators if r}
     if kind in (None, "B") and given == _keys("B", g + 1):
         return "B", g + 1

@@ -123,9 +123,9 @@ def test_robots3_agrees_with_the_isomorphism_to_z_x_f2(solvers, robots_recogniti
 
 # -- fallbacks and bad input ---------------------------------------------------------------
 def test_incomplete_fallback_warns_and_never_says_false():
-    P = examples.get("B4").presentation
+    P = examples.get("B4").presentation   # recognize=False: not Garside's normal form
     with pytest.warns(IncompleteSolverWarning):
-        s = word_problem(P, budget=0.05, cache=False)
+        s = word_problem(P, budget=0.05, cache=False, recognize=False)
     assert s.method == "dehn" and s.complete is None and not s.canonical
     assert s.is_identity("s1") is None
     assert s.is_identity("s1 s3 s1^-1 s3^-1") is True
@@ -146,8 +146,8 @@ def test_cache_returns_the_same_solver():
 
 
 def test_a_cached_solver_cannot_be_changed_by_one_caller_for_the_next():
-    P = examples.get("trefoil").presentation
-    s = word_problem(P)
+    P = examples.get("trefoil").presentation   # B3: recognize=False for Knuth-Bendix
+    s = word_problem(P, recognize=False)
     for name, value in (("complete", None), ("canonical", False), ("method", "x"),
                         ("presentation", examples.get("Z2").presentation)):
         with pytest.raises(AttributeError, match="frozen"):
@@ -155,7 +155,7 @@ def test_a_cached_solver_cannot_be_changed_by_one_caller_for_the_next():
     assert isinstance(s, IsomorphicSolver)     # the wrapped solver is frozen too
     with pytest.raises(AttributeError, match="frozen"):
         s.inner.complete = None
-    assert word_problem(P) is s and s.complete is True
+    assert word_problem(P, recognize=False) is s and s.complete is True
 
 
 def test_without_simplification():
