@@ -35,7 +35,7 @@ from collections import Counter
 from math import comb
 
 from .._runner import deadline_after, seconds_left
-from ..errors import FPGroupsError
+from ..errors import FPGroupsError, InvalidPresentationError
 from ..examples import braid_group, pure_braid_group
 from ..presentation import Presentation
 from ..tietze.moves import relabel
@@ -73,6 +73,11 @@ def recognize_braid_group(P: Presentation, *, small: bool = True, simplified=Non
         With ``name`` ``'B<n>'``/``'P<n>'``, ``standard`` Artin's presentation and a verified
         ``iso``; or ``name`` None with the reason.
 
+    Raises
+    ------
+    InvalidPresentationError
+        If ``P`` is not a Presentation.
+
     Examples
     --------
     >>> import fpgroups as fg
@@ -80,6 +85,9 @@ def recognize_braid_group(P: Presentation, *, small: bool = True, simplified=Non
     >>> r.name, str(r.standard) == str(fg.examples.pure_braid_group(4))
     ('P4', True)
     """
+    if not isinstance(P, Presentation):
+        raise InvalidPresentationError(f"recognize_braid_group needs an fpgroups.Presentation, "
+                                       f"got {type(P).__name__}")
     deadline = deadline_after(max_seconds)
     start = relabel(P)
     tried = [start]

@@ -263,6 +263,11 @@ def test_recognize_names_n_at_least_4_and_keeps_old_names():
     assert match_braid_group(braid_group(3), small=True)[0] == "B3"
 
 
+def test_recognition_refuses_what_is_not_a_presentation():
+    with pytest.raises(fg.InvalidPresentationError, match="Presentation"):
+        recognize_braid_group("<a, b | a b a = b a b>")
+
+
 def test_recognition_is_exact():
     """Same counts and lengths, other relators: not named."""
     P = braid_group(4)
