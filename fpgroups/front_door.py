@@ -319,12 +319,13 @@ def _garside_method(P: Presentation, **options) -> Solver | None:
     (:func:`~fpgroups.recognition.recognize_braid_group`, a cheap count check first); the
     :class:`~fpgroups.solvers.BraidSolver` goes through the verified isomorphism.
     """
-    try:
-        return BraidSolver(P)
-    except SolverError:
-        pass
     simple = None
-    if match_braid_group(P, small=True) is None:     # as given, else after simplification
+    if match_braid_group(P, small=True) is not None:     # as given (a cheap count check first)
+        try:
+            return BraidSolver(P)                        # Artin's presentation itself
+        except SolverError:
+            pass                                         # relabelled: through the isomorphism
+    else:                                                # or after simplification
         simple = _shared_of(P, options).simplified()
         if simple is None or match_braid_group(simple[0], small=True) is None:
             return None

@@ -112,8 +112,11 @@ class BraidSolver(Solver):
             raise SolverError(f"kind must be 'B', 'P' or None, got {kind!r}")
         found = _identify(presentation, kind)
         if found is None:
+            shown = str(presentation) if presentation.total_length() <= 300 else (
+                f"a presentation on {presentation.n_generators} generators with "
+                f"{len(presentation.relators)} relators")
             raise SolverError(
-                f"{presentation} is not Artin's presentation of a braid group B_n or pure braid "
+                f"{shown} is not Artin's presentation of a braid group B_n or pure braid "
                 "group P_n (generators in Artin's order, relators up to cyclic permutation and "
                 "inversion); use fg.word_problem(P), which recognizes other presentations")
         self.kind, self.n = found
