@@ -64,6 +64,10 @@ from .front_door import word_problem
 from .solvers import Decision
 from .invariants import (QuotientFamily, SeparatingQuotient, Separator, abelianization_map,
                          quotient_family, separate)
+# Garside braid solver (issue 14 part 2; layers 2, 3, 5): normal forms, B_n/P_n solver, naming
+from .braids import LeftNormalForm, left_normal_form
+from .solvers import BraidSolver
+from .recognition import recognize_braid_group
 
 try:
     __version__ = _version("fpgroups")
@@ -104,4 +108,6 @@ __all__ = [
     # separation certificates (issue 14.1)
     "Decision", "SeparatingQuotient", "QuotientFamily", "Separator", "separate",
     "quotient_family", "abelianization_map",
+    # Garside braid solver (issue 14 part 2)
+    "LeftNormalForm", "left_normal_form", "BraidSolver", "recognize_braid_group",
 ]

@@ -5,6 +5,9 @@ The methods are tried in the order of :data:`METHODS` (a registry of named build
 
 1. ``standard-form``: a group recognized as ``Z^m x F_k`` gets linear-time normal forms
    through a verified isomorphism;
+1b. ``garside``: Artin's presentation of a braid group B_n or pure braid group P_n (up to
+   relabelling, as given or simplified) gets Garside's normal form
+   (:class:`~fpgroups.solvers.BraidSolver`), through a verified isomorphism;
 2. ``knuth-bendix``: an ordering search for a confluent rewriting system on the
    Tietze-simplified presentation, on P itself, and on the simplified one with a generator
    added (:class:`~fpgroups.rewriting.RewritingSolver`, through an
@@ -58,7 +61,7 @@ Examples
 >>> s.equal("a b b^-1", "a"), s.is_identity("a b")
 (True, False)
 >>> [name for name, _ in METHODS]
-['standard-form', 'knuth-bendix', 'dehn', 'dehn-incomplete']
+['standard-form', 'garside', 'knuth-bendix', 'dehn', 'dehn-incomplete']
 """
 
 from __future__ import annotations
@@ -76,6 +79,7 @@ from .homomorphism import set_default_decider
 from .invariants import abelian_invariants
 from .invariants.separation import DEFAULT_NODES, Separator
 from .presentation import Presentation
+from .recognition import match_braid_group, recognize_braid_group
 from .recognition import recognize as _recognize
 from .rewriting import RewritingSolver
 from .rewriting.ordering_search import (
@@ -85,6 +89,7 @@ from .rewriting.ordering_search import (
     search_jobs,
 )
 from .solvers import (
+    BraidSolver,
     DirectProductSolver,
     FreeSolver,
     IncompleteSolverWarning,
@@ -108,6 +113,11 @@ def word_problem(P: Presentation, budget: float = 2.0, *, processes: int = 1,
        (the robots' group is ``Z x F2``) gets linear-time normal forms through the
        verified isomorphism (:class:`~fpgroups.solvers.direct_product.DirectProductSolver`,
        ``method='standard-form'``, canonical and complete). ``recognize=False`` skips it.
+    1c. Artin's presentation of a braid group B_n or a pure braid group P_n (n >= 3), up to
+       relabelling, as given or after simplification
+       (:func:`~fpgroups.recognition.recognize_braid_group`): Garside's normal form
+       (:class:`~fpgroups.solvers.BraidSolver`, ``method='garside'``, canonical and
+       complete), through the verified isomorphism. ``recognize=False`` skips it too.
     2. Simplify by Tietze moves (tracked isomorphism ``iso: P -> Q``), search orderings for
        a confluent rewriting system of Q (then of P itself, then of Q with one generator
        added by a Tietze move); on success a :class:`RewritingSolver`, through ``iso``
@@ -142,7 +152,8 @@ def word_problem(P: Presentation, budget: float = 2.0, *, processes: int = 1,
     cache : bool
         Reuse a cached complete solver for an equal presentation (default True).
     recognize : bool
-        Try the standard-form solver of a recognized ``Z^m x F_k`` first (default True).
+        Try the standard-form solver of a recognized ``Z^m x F_k`` and Garside's normal form
+        of a recognized B_n or P_n first (default True).
     separation : bool
         Attach a separation oracle to a solver that is not complete (default True), so
         that it answers False with a separating quotient where one is found.
@@ -183,7 +194,7 @@ def word_problem(P: Presentation, budget: float = 2.0, *, processes: int = 1,
     if P.total_length() > _DEHN_FIRST_LETTERS:
         shared.dehn()   # the fallback, linear in the relators: built first, inside the budget
     for name, build in METHODS:
-        if name == "standard-form" and not recognize:
+        if name in ("standard-form", "garside") and not recognize:
             continue
         solver = build(P, budget=budget, processes=processes, simplify=simplify,
                        deadline=deadline, shared=shared, **options)
@@ -331,6 +342,30 @@ def _direct_product_shape(name: str) -> tuple[int | None, int]:
     return int(match.group(1) or 1), int(match.group(2) or 0)
 
 
+def _garside_method(P: Presentation, **options) -> Solver | None:
+    """Garside's normal form when P is Artin's presentation of B_n or P_n (n >= 3).
+
+    Up to relabelling, as given or after the call's simplification
+    (:func:`~fpgroups.recognition.recognize_braid_group`, a cheap count check first); the
+    :class:`~fpgroups.solvers.BraidSolver` goes through the verified isomorphism.
+    """
+    simple = None
+    if match_braid_group(P, small=True) is not None:     # as given (a cheap count check first)
+        try:
+            return BraidSolver(P)                        # Artin's presentation itself
+        except SolverError:
+            pass                                         # relabelled: through the isomorphism
+    else:                                                # or after simplification
+        simple = _shared_of(P, options).simplified()
+        if simple is None or match_braid_group(simple[0], small=True) is None:
+            return None
+    found = recognize_braid_group(P, simplified=simple)
+    if found.name is None:
+        return None
+    inner = BraidSolver(found.standard, kind=found.name[0])
+    return IsomorphicSolver(P, found.iso, inner)
+
+
 def _knuth_bendix_method(P: Presentation, budget: float = 2.0, processes: int = 1,
                          **options) -> Solver | None:
     """Run one ordering search over three presentations side by side.
@@ -422,6 +457,7 @@ def _dehn_incomplete(P: Presentation, **options) -> Solver | None:
 #: ``build(P, **options)`` returns a Solver or None. The first solver returned wins.
 METHODS: list[tuple[str, Callable[..., Solver | None]]] = [
     ("standard-form", _standard_form_method),
+    ("garside", _garside_method),
     ("knuth-bendix", _knuth_bendix_method),
     ("dehn", _dehn_method),
     ("dehn-incomplete", _dehn_incomplete),

@@ -7,8 +7,11 @@ carries an isomorphism whose ``verify()`` passed. Finite groups are named by
 representation, which ``recognize`` tries first when H1 is finite.
 """
 
+from .braid_groups import match_braid_group, recognize_braid_group
 from .finite import FiniteRecognition, recognize_finite, standard_candidates
-from .search import Recognition, RecognitionSearch, recognize
+from .result import Recognition
+from .search import RecognitionSearch, recognize
 
 __all__ = ["recognize", "Recognition", "RecognitionSearch", "recognize_finite",
-           "FiniteRecognition", "standard_candidates"]
+           "FiniteRecognition", "standard_candidates", "recognize_braid_group",
+           "match_braid_group"]

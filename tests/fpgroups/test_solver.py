@@ -123,9 +123,9 @@ def test_robots3_agrees_with_the_isomorphism_to_z_x_f2(solvers, robots_recogniti
 
 # -- fallbacks and bad input ---------------------------------------------------------------
 def test_incomplete_fallback_warns_and_says_false_only_with_a_certificate():
-    P = examples.get("B4").presentation
+    P = examples.get("B4").presentation   # recognize=False: not Garside\'s normal form
     with pytest.warns(IncompleteSolverWarning):
-        s = word_problem(P, budget=0.05, cache=False)
+        s = word_problem(P, budget=0.05, cache=False, recognize=False)
     assert s.method == "dehn" and s.complete is None and not s.canonical
     # s1 is nontrivial: its image in the abelianization Z proves it (issue 14.1)
     decision = s.decide("s1")
@@ -133,7 +133,8 @@ def test_incomplete_fallback_warns_and_says_false_only_with_a_certificate():
     assert decision.certificate.verify() and decision.certificate.target == "Z"
     assert s.is_identity("s1 s3 s1^-1 s3^-1") is True
     with pytest.warns(IncompleteSolverWarning):
-        bare = word_problem(P, budget=0.05, cache=False, separation=False)
+        bare = word_problem(P, budget=0.05, cache=False, recognize=False,
+                           separation=False)
     assert bare.separation is None and bare.is_identity("s1") is None
     assert not bare.decided("s1") and s.decided("s1")
 
@@ -153,8 +154,8 @@ def test_cache_returns_the_same_solver():
 
 
 def test_a_cached_solver_cannot_be_changed_by_one_caller_for_the_next():
-    P = examples.get("trefoil").presentation
-    s = word_problem(P)
+    P = examples.get("trefoil").presentation   # B3: recognize=False for Knuth-Bendix
+    s = word_problem(P, recognize=False)
     for name, value in (("complete", None), ("canonical", False), ("method", "x"),
                         ("presentation", examples.get("Z2").presentation)):
         with pytest.raises(AttributeError, match="frozen"):
@@ -162,7 +163,7 @@ def test_a_cached_solver_cannot_be_changed_by_one_caller_for_the_next():
     assert isinstance(s, IsomorphicSolver)     # the wrapped solver is frozen too
     with pytest.raises(AttributeError, match="frozen"):
         s.inner.complete = None
-    assert word_problem(P) is s and s.complete is True
+    assert word_problem(P, recognize=False) is s and s.complete is True
 
 
 def test_without_simplification():
