@@ -36,11 +36,15 @@ from math import prod
 from ..words import Word
 from .permutation import Permutation, compose, invert
 
-__all__ = ["StabilizerChain"]
+__all__ = ["StabilizerChain", "CACHE_ENTRIES"]
+
+#: Transversal elements are kept while a level's orbit times the degree is at most this
+#: (beyond, as for a regular representation of a large group, they are rebuilt from the tree).
+CACHE_ENTRIES = 2_000_000
 
 
 class _Level:
-    __slots__ = ("base", "gens", "words", "parent", "orbit", "checked")
+    __slots__ = ("base", "gens", "words", "parent", "orbit", "checked", "cache")
 
     def __init__(self, base: int):
         self.base = base
@@ -48,6 +52,9 @@ class _Level:
         self.words: list[Word] = []
         self.parent: dict[int, tuple[int, int]] = {base: (-1, -1)}
         self.orbit: list[int] = [base]
+        # point -> (u, u^-1, word of u): transversal elements already built, while the
+        # level's orbit times the degree stays under CACHE_ENTRIES
+        self.cache: dict[int, tuple[Permutation, Permutation, Word]] = {}
         self.checked: list[int] = []   # per generator: orbit positions whose Schreier
         # generator was sifted (orbits only grow at their end, tree entries never change)
 
@@ -117,16 +124,36 @@ class StabilizerChain:
 
     def transversal(self, level: int, point: int) -> tuple[Permutation, Word]:
         """Return ``(u, w)``: ``u`` sends the base point of ``level`` to ``point``; w its word."""
+        u, _, w = self._transversal(level, point)
+        return u, w
+
+    def _transversal(self, level: int, point: int
+                     ) -> tuple[Permutation, Permutation, Word]:
         lv = self.levels[level]
+        hit = lv.cache.get(point)
+        if hit is not None:
+            return hit
         labels = []
         x = point
-        while x != lv.base:
+        while x != lv.base and x not in lv.cache:
             x, k = lv.parent[x]
             labels.append(k)
-        u = self.identity
+        if x == lv.base:
+            u, w = self.identity, Word()
+        else:
+            u, _, w = lv.cache[x]
+        path = []
         for k in reversed(labels):
             u = compose(u, lv.gens[k])
-        return u, Word.product(lv.words[k] for k in reversed(labels))
+            w = w * lv.words[k]
+            x = lv.gens[k][x]
+            path.append((x, u, w))
+        out = (u, invert(u), w)
+        if len(lv.orbit) * self.degree <= CACHE_ENTRIES:
+            for y, uy, wy in path[:-1]:
+                lv.cache[y] = (uy, invert(uy), wy)
+            lv.cache[point] = out
+        return out
 
     def sift(self, g: Permutation, start: int = 0) -> tuple[Permutation, int]:
         """Return ``(residue, level)``: where ``g`` leaves the chain (the depth if never)."""
@@ -135,8 +162,8 @@ class StabilizerChain:
             b = g[lv.base]
             if b not in lv.parent:
                 return g, i
-            u, _ = self.transversal(i, b)
-            g = compose(g, invert(u))
+            _, u_inv, _ = self._transversal(i, b)
+            g = compose(g, u_inv)
         return g, len(self.levels)
 
     def contains(self, g: Permutation) -> bool:
@@ -155,9 +182,9 @@ class StabilizerChain:
             b = g[lv.base]
             if b not in lv.parent:
                 return None
-            u, w = self.transversal(i, b)
+            _, u_inv, w = self._transversal(i, b)
             parts.append(w)
-            g = compose(g, invert(u))
+            g = compose(g, u_inv)
         if g != self.identity:
             return None
         return Word.product(reversed(parts))
@@ -213,9 +240,9 @@ class StabilizerChain:
         bs = s[b]
         if lv.parent[bs] == (b, k):     # a tree edge: the Schreier generator is 1
             return None
-        ub, wb = self.transversal(i, b)
-        ubs, wbs = self.transversal(i, bs)
-        residue = compose(ub, s, invert(ubs))
+        ub, _, wb = self._transversal(i, b)
+        _, ubs_inv, wbs = self._transversal(i, bs)
+        residue = compose(ub, s, ubs_inv)
         if residue == self.identity:
             return None
         hw = wb * lv.words[k] * wbs.inverse()
@@ -225,8 +252,8 @@ class StabilizerChain:
             c = residue[lj.base]
             if c not in lj.parent:
                 break
-            u, uw = self.transversal(j, c)
-            residue = compose(residue, invert(u))
+            _, u_inv, uw = self._transversal(j, c)
+            residue = compose(residue, u_inv)
             hw = hw * uw.inverse()
             j += 1
         if residue == self.identity:
