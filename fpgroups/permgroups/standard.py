@@ -106,17 +106,45 @@ def trivial_group() -> StandardGroup:
 
 
 def cyclic_group(n: int) -> StandardGroup:
-    """Return Z/n: ``<a | a^n>``, a acting as an n-cycle.
+    """Return Z/n: ``<a | a^n>``, a acting as disjoint cycles of its prime-power orders.
+
+    The degree is the sum of the prime powers of n (Z/5040 acts on 37 points, not 5040).
 
     Examples
     --------
     >>> cyclic_group(5).group.generators
     ((1, 2, 3, 4, 0),)
+    >>> cyclic_group(6).group.generators, cyclic_group(6).order
+    (((1, 0, 3, 4, 2),), 6)
     """
     n = _positive(n, "the order of a cyclic group")
     if n == 1:
         return trivial_group()
-    return _make(f"Z/{n}", _cyclic_presentation(n), [tuple((i + 1) % n for i in range(n))], n)
+    lengths = _prime_powers(n)
+    degree = sum(lengths)
+    perm = [0] * degree
+    start = 0
+    for k in lengths:
+        for i in range(k):
+            perm[start + i] = start + (i + 1) % k
+        start += k
+    return _make(f"Z/{n}", _cyclic_presentation(n), [tuple(perm)], degree)
+
+
+def _prime_powers(n: int) -> list[int]:
+    out = []
+    p = 2
+    while p * p <= n:
+        if n % p == 0:
+            q = 1
+            while n % p == 0:
+                n //= p
+                q *= p
+            out.append(q)
+        p += 1
+    if n > 1:
+        out.append(n)
+    return out
 
 
 def dihedral_group(order: int) -> StandardGroup:

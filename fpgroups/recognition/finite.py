@@ -48,7 +48,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import lru_cache, partial
 
 from .._runner import deadline_after, seconds_left
 from ..cosets import CosetTable, enumerate_cosets
@@ -57,7 +57,8 @@ from ..errors import (BudgetExceededError, InvalidArgumentError, InvalidPresenta
 from ..homomorphism import Homomorphism, Isomorphism, VerificationRecord
 from ..invariants.abelian import abelian_invariants
 from ..permgroups.group import PermutationGroup
-from ..permgroups.permutation import Permutation, apply_word, compose, order as perm_order
+from ..permgroups.permutation import (Permutation, apply_word, compose, invert,
+                                       order as perm_order)
 from ..permgroups.standard import (MAX_SYMMETRIC_DEGREE, PSL2_PRIMES, StandardGroup,
                                    abelian_group, alternating_group,
                                    dihedral_group, direct_product, psl2, quaternion_group,
@@ -174,16 +175,30 @@ def _recognize(P: Presentation, deadline: float | None, max_order: int):
         return None
     gens, words, q_solver, method = reg
     N = len(words)
-    stats = _element_orders(gens, words)
-    centre = _centre_order(gens, words)
+    reg_gens = _Regular(gens, words)
+    # abelian when the generators commute (then the centre is everything: no search)
+    abelian = all(g[h[0]] == h[g[0]] for i, g in enumerate(gens) for h in gens[i + 1:])
+    centre = N if abelian else _centre_order(reg_gens)
     ab_order = math.prod(ab)
     p_solver = IsomorphicSolver(P, simp, q_solver) if Q != P else q_solver
-    q_orders = [_order_of_point(gens, words, gens[j][0]) for j in range(len(gens))]
-    for S in standard_candidates(N):
+    q_orders = [_order_of_point(reg_gens, g[0]) for g in gens]
+    if abelian:     # G = H1: its invariant factors name it (no element orders needed)
+        invariants = _invariant_factors(ab)
+        specs = [spec for spec in _simple_specs(N)
+                 if spec.abelian and spec.name == _abelian_name(invariants)]
+        stats = None
+    else:
+        specs = _specs(N)
+        stats = _element_orders(reg_gens)
+    spectrum = None if stats is None else frozenset(stats)
+    for spec in specs:
         if _left(deadline) == 0.0:
             return None
-        if _element_order_statistics(S.name) != stats or \
-                _centre_and_abelianization(S.name) != (centre, ab_order):
+        if spec.abelian != abelian or (spectrum is not None and spec.spectrum != spectrum):
+            continue                    # cheap: no permutation group built
+        S = spec.build()
+        if stats is not None and (_element_order_statistics(S.name) != stats or
+                                  _centre_and_abelianization(S.name) != (centre, ab_order)):
             continue
         images = _find_images(Q, q_orders, S, deadline)
         if images is None:
@@ -201,6 +216,8 @@ def _recognize(P: Presentation, deadline: float | None, max_order: int):
             record = iso.verify(solver=decider)
         except VerificationError:       # never reached for a correct search; never hidden
             raise
+        if stats is None:   # abelian: S is G, and its permutation group is small
+            stats = _element_order_statistics(S.name)
         return FiniteRecognition(S.name, S.presentation, iso, ab, N, stats, centre, ab_order,
                                  method, record, decider)
     return None
@@ -281,38 +298,70 @@ class _RegularSolver(Solver):
         return self._words[self.table.coset_of(word)]
 
 
-def _walk(gens: list[Permutation], point: int, word: Word) -> int:
-    """Return the point reached from ``point`` by the word (right action)."""
-    for x in word:
-        if x > 0:
-            point = gens[x - 1][point]
-        else:
-            point = gens[-x - 1].index(point)
-    return point
+class _Regular:
+    """A regular representation: generator permutations (and inverses), element words."""
+
+    def __init__(self, gens: list[Permutation], words: list[Word]):
+        self.gens = gens
+        self.inverses = [invert(g) for g in gens]
+        self.words = words
+
+    def walk(self, point: int, word: Word) -> int:
+        """Return the point reached from ``point`` by the word (right action)."""
+        gens, inverses = self.gens, self.inverses
+        for x in word:
+            point = gens[x - 1][point] if x > 0 else inverses[-x - 1][point]
+        return point
 
 
-def _order_of_point(gens, words, point: int) -> int:
+def _order_of_point(reg: _Regular, point: int) -> int:
     """Return the order of the element ``point`` of the regular representation."""
-    w = words[point]
+    w = reg.words[point]
     k, x = 1, point
     while x != 0:
-        x = _walk(gens, x, w)
+        x = reg.walk(x, w)
         k += 1
     return k
 
 
-def _element_orders(gens, words) -> dict[int, int]:
+def _element_orders(reg: _Regular) -> dict[int, int]:
     counts: dict[int, int] = {}
-    for point in range(len(words)):
-        k = _order_of_point(gens, words, point)
+    for point in range(len(reg.words)):
+        k = _order_of_point(reg, point)
         counts[k] = counts.get(k, 0) + 1
     return dict(sorted(counts.items()))
 
 
-def _centre_order(gens, words) -> int:
-    """Elements z with ``z g = g z`` for every generator g (points: ``0^(z g)`` = ``0^(g z)``)."""
-    return sum(1 for z in range(len(words))
-               if all(g[z] == _walk(gens, g[0], words[z]) for g in gens))
+def _centre_order(reg: _Regular) -> int:
+    """Count the z with ``z g = g z`` for every generator g (``0^(z g) = 0^(g z)``)."""
+    return sum(1 for z in range(len(reg.words))
+               if all(g[z] == reg.walk(g[0], reg.words[z]) for g in reg.gens))
+
+
+def _invariant_factors(ab: tuple) -> tuple[int, ...]:
+    """Return the invariant factors ``d1 | d2 | ...`` (each > 1) of a finite abelian group."""
+    by_prime: dict[int, list[int]] = {}
+    for d in ab:
+        n, p = d, 2
+        while n > 1:
+            if n % p == 0:
+                q = 1
+                while n % p == 0:
+                    n //= p
+                    q *= p
+                by_prime.setdefault(p, []).append(q)
+            p += 1
+    k = max((len(v) for v in by_prime.values()), default=0)
+    factors = [1] * k
+    for powers in by_prime.values():
+        powers.sort(reverse=True)
+        for i, q in enumerate(powers):
+            factors[k - 1 - i] *= q
+    return tuple(f for f in factors if f > 1)
+
+
+def _abelian_name(invariants: tuple[int, ...]) -> str:
+    return " x ".join(f"Z/{d}" for d in invariants) if invariants else "1"
 
 
 # -- candidates ---------------------------------------------------------------------------------
@@ -320,62 +369,106 @@ def standard_candidates(order: int) -> Iterator[StandardGroup]:
     """Yield the standard groups of this order, preferred names first, each once.
 
     Cyclic, then the other abelian groups, S_n, A_n, PSL(2, p), dihedral, generalized
-    quaternion, then direct products of two or three of these (nonabelian products only:
-    abelian ones are listed by their invariant factors).
+    quaternion, then direct products ``A x B`` with B nonabelian (abelian products are
+    listed by their invariant factors).
 
     Examples
     --------
     >>> [G.name for G in standard_candidates(12)]
     ['Z/12', 'Z/2 x Z/6', 'A4', 'D12', 'Q12', 'Z/2 x S3']
     """
-    seen: set[str] = set()
-    for G in _simple_candidates(order):
-        if G.name not in seen:
-            seen.add(G.name)
-            yield _remember(G)
-    for G in _products(order):
-        if G.name not in seen:
-            seen.add(G.name)
-            yield _remember(G)
+    for spec in _specs(order):
+        yield spec.build()
 
 
-def _simple_candidates(order: int) -> Iterator[StandardGroup]:
+@dataclass(frozen=True)
+class _Spec:
+    """A candidate before it is built: its name, whether abelian, its set of element orders."""
+
+    name: str
+    abelian: bool
+    spectrum: frozenset
+    make: Callable[[], StandardGroup]
+
+    def build(self) -> StandardGroup:
+        return _remember(self.make())
+
+
+def _divisors(n: int) -> frozenset:
+    return frozenset(d for d in range(1, n + 1) if n % d == 0)
+
+
+def _built_spectrum(G: StandardGroup) -> frozenset:
+    return frozenset(_element_order_statistics(_remember(G).name))
+
+
+def _specs(order: int) -> list[_Spec]:
+    """All candidates of this order, each once by name (the first, preferred, wins)."""
+    out: dict[str, _Spec] = {}
+    for spec in _simple_specs(order) + _product_specs(order):
+        out.setdefault(spec.name, spec)
+    return list(out.values())
+
+
+@lru_cache(maxsize=64)
+def _simple_specs_cached(order: int) -> tuple[_Spec, ...]:
+    specs: list[_Spec] = []
     if order == 1:
-        yield trivial_group()
-        return
+        return (_Spec("1", True, frozenset({1}), trivial_group),)
     for inv in _abelian_invariant_lists(order):
-        yield abelian_group(inv)
+        name = _abelian_name(inv)
+        specs.append(_Spec(name, True, _divisors(inv[-1]),
+                           partial(abelian_group, inv)))
     for n in range(3, MAX_SYMMETRIC_DEGREE + 1):
         if math.factorial(n) == order:
-            yield symmetric_group(n)
+            G = symmetric_group(n)
+            specs.append(_Spec(G.name, False, _built_spectrum(G), partial(_same, G)))
         if n >= 4 and math.factorial(n) // 2 == order:
-            yield alternating_group(n)
+            G = alternating_group(n)
+            specs.append(_Spec(G.name, False, _built_spectrum(G), partial(_same, G)))
     for p in PSL2_PRIMES:
         if p * (p * p - 1) // 2 == order:
-            yield psl2(p)
-    if order >= 6 and order % 2 == 0 and order != 6:
-        yield dihedral_group(order)     # D6 is S3, listed above
+            G = psl2(p)
+            specs.append(_Spec(G.name, False, _built_spectrum(G), partial(_same, G)))
+    if order > 6 and order % 2 == 0:        # D6 is S3, listed above
+        m = order // 2
+        specs.append(_Spec(f"D{order}", False, _divisors(m) | {2},
+                           partial(dihedral_group, order)))
     if order >= 8 and order % 4 == 0:
-        yield quaternion_group(order)
+        specs.append(_Spec(f"Q{order}", False, _divisors(order // 2) | {4},
+                           partial(quaternion_group, order)))
+    return tuple(specs)
 
 
-def _nonabelian(order: int) -> list[StandardGroup]:
-    return [G for G in _simple_candidates(order) if not G.group.is_abelian()]
+def _same(G: StandardGroup) -> StandardGroup:
+    return G
 
 
-def _products(order: int) -> Iterator[StandardGroup]:
+def _product(A: _Spec, B: _Spec) -> StandardGroup:
+    return direct_product(A.build(), B.build())
+
+
+def _simple_specs(order: int) -> list[_Spec]:
+    return list(_simple_specs_cached(order))
+
+
+def _product_specs(order: int) -> list[_Spec]:
     """Direct products ``A x B`` with B nonabelian: A abelian, or A nonabelian too."""
+    out = []
     for d in range(2, order):
         if order % d:
             continue
         e = order // d
-        for B in _nonabelian(e):
-            for inv in _abelian_invariant_lists(d):
-                yield direct_product(abelian_group(inv), B)
-            if d <= e:
-                for A in _nonabelian(d):
-                    if d < e or A.name <= B.name:
-                        yield direct_product(A, B)
+        for B in _simple_specs(e):
+            if B.abelian:
+                continue
+            for A in _simple_specs(d):
+                if not A.abelian and (d > e or (d == e and A.name > B.name)):
+                    continue
+                spectrum = frozenset(math.lcm(x, y) for x in A.spectrum for y in B.spectrum)
+                out.append(_Spec(f"{A.name} x {B.name}", False, spectrum,
+                                 partial(_product, A, B)))
+    return out
 
 
 def _abelian_invariant_lists(order: int) -> list[tuple[int, ...]]:
@@ -482,15 +575,25 @@ _SOLVERS: dict[Presentation, Solver] = {}
 
 
 def _standard_solver(S: Presentation, seconds: float | None) -> Solver | None:
-    """Return a complete solver for a standard presentation (cached: they are few)."""
+    """Return a complete solver for a standard presentation (cached: they are few).
+
+    Its regular representation by coset enumeration (A7 and PSL(2,13) have no small
+    shortlex rewriting system), else a complete rewriting system.
+    """
     if S in _SOLVERS:
         return _SOLVERS[S]
     if S.n_generators == 0:
         return FreeSolver(S)
-    rws = knuth_bendix(S, max_seconds=seconds if seconds is not None else DEFAULT_SECONDS)
+    seconds = DEFAULT_SECONDS if seconds is None else seconds
+    solver: Solver | None = None
     try:
-        solver = RewritingSolver(rws)
-    except SolverError:
-        return None
+        solver = _RegularSolver(S, enumerate_cosets(S, (), max_cosets=COSET_FACTOR * MAX_ORDER,
+                                                    max_seconds=seconds / 2))
+    except BudgetExceededError:
+        rws = knuth_bendix(S, max_seconds=seconds / 2)
+        try:
+            solver = RewritingSolver(rws)
+        except SolverError:
+            return None
     _SOLVERS[S] = solver
     return solver

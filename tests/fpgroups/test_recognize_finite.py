@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 import fpgroups as fg
 from fpgroups import examples
 from fpgroups.permgroups import (alternating_group, apply_word, cyclic_group, dihedral_group,
-                                 direct_product, symmetric_group)
+                                 direct_product, psl2, quaternion_group, symmetric_group)
 from fpgroups.recognition.finite import (FiniteRecognition, _find_images, recognize_finite,
                                          standard_candidates)
 from fpgroups.testing import tietze_chains
@@ -166,3 +166,12 @@ def test_simplify_collapses_a_group_a_solver_proves_trivial():
         fg.simplify(S3, solver=solver)
     with pytest.raises(fg.TietzeError, match="must be an fpgroups Solver"):
         fg.simplify(S3, solver="kb")
+
+
+@pytest.mark.parametrize("G", [symmetric_group(5), alternating_group(6), psl2(11),
+                               quaternion_group(16), dihedral_group(14), cyclic_group(360)],
+                         ids=lambda G: G.name)
+def test_each_family_names_its_own_standard_presentation(G):
+    r = recognize_finite(G.presentation, max_seconds=30)
+    assert r is not None and r.name == G.name and r.order == G.order
+    assert r.iso.verify(solver=r.solver).proven
