@@ -8,11 +8,11 @@ Robertson): repeat
 2. *shorten*: when a cyclic subword of one relator is more than half of (a cyclic
    permutation of) another relator or its inverse, replace it by the shorter rest; this
    includes sympy's reduction of powers modulo a relator ``g^n``;
-2b. *equal-length substitutions* (GAP's ``TzSearchEqual``): chains of substitutions of
-   exactly half a relator, kept when they make a relator redundant or shorter;
 3. *eliminate*: among the generators occurring exactly once in some relator, eliminate
    the one whose substitution grows the total relator length least;
 
+and at that fixed point try *equal-length substitutions* (GAP's ``TzSearchEqual``): chains
+of substitutions of exactly half a relator, kept when they make a relator redundant; repeat
 until nothing changes (or ``max_seconds`` runs out: every intermediate presentation is a
 valid result, so the run stops where it is). Every step is a move of :mod:`fpgroups.tietze`
 carrying explicit proofs, so the returned isomorphism verifies by free reduction alone. The
@@ -124,15 +124,15 @@ def simplify(P: Presentation, *, eliminate: bool = True, max_rounds: int = 10_00
         Q, iso = clean(Q, iso)
         best = min(best, (_size(Q), Q, iso), key=lambda b: b[0])
         Q, iso, shortened = shorten(Q, iso, budget=budget)
-        if not shortened:
-            Q, iso, shortened = _equal_length_step(Q, iso, budget)
         if shortened:
             best = min(best, (_size(Q), Q, iso), key=lambda b: b[0])
             continue
-        if not eliminate or budget.spent():
-            break
-        move = _best_elimination(Q, budget)
+        move = _best_elimination(Q, budget) if eliminate and not budget.spent() else None
         if move is None:
+            # at the fixed point only: a relator made redundant by equal-length moves
+            Q, iso, dropped = _equal_length_step(Q, iso, budget)
+            if dropped:
+                continue
             break
         Q, step = eliminate_generator(Q, *move)
         iso = iso.then(step)
@@ -288,15 +288,17 @@ EQUAL_LENGTH_DEPTH = 3
 
 def _equal_length_step(Q: Presentation, iso: Isomorphism, budget: _Budget
                        ) -> tuple[Presentation, Isomorphism, bool]:
-    """Chain substitutions that keep a relator's length until it is redundant or shorter.
+    """Chain substitutions that keep a relator's length until it is redundant.
 
     GAP's Tietze program also makes substitutions of exactly half a relator
     (``TzSearchEqual``): they change no length, but can turn a relator into a copy of
     another (then :func:`clean` drops it) or open a shortening. A breadth-first search,
     per relator, over chains of at most :data:`EQUAL_LENGTH_DEPTH` such moves (at most
-    :data:`EQUAL_LENGTH_STATES` states) looks for a relator that is trivial, equal to
-    another up to rotation and inversion, or shorter; the chain found is applied, each
-    move with its proofs. Q8's ``<a, b | a^4, a^2 b^-2, b a b^-1 a>`` loses ``a^4`` so.
+    :data:`EQUAL_LENGTH_STATES` states) looks for a relator that becomes trivial or equal
+    to another up to rotation and inversion; the chain found is applied, each move with
+    its proofs, and :func:`clean` drops the copy. It runs only at the fixed point of the
+    other moves (a presentation they already simplify fully is returned as before). Q8's
+    ``<a, b | a^4, a^2 b^-2, b a b^-1 a>`` loses ``a^4`` so.
     """
     rels = Q.relators
     for i, ri in enumerate(rels):
@@ -313,7 +315,7 @@ def _equal_length_step(Q: Presentation, iso: Isomorphism, budget: _Budget
                     if key in seen:
                         continue
                     seen.add(key)
-                    if not new or key in others or len(new) < len(ri):
+                    if not new or key in others:
                         for m in path + [move]:
                             Q, iso = _apply_substitution(Q, iso, m)
                         return Q, iso, True
