@@ -45,7 +45,8 @@ from .rewriting import (KnuthBendix, OrderingRace, RewritingSolver, RewritingSys
                         knuth_bendix, search_orderings)
 from .dehn import DehnSearch, DehnSolver, check_dehn, small_cancellation
 # 4: coset enumeration (Todd-Coxeter), orders, the finite solver (issue 16, parts 1-2)
-from .cosets import CosetCertificate, CosetEnumeration, CosetTable, enumerate_cosets
+from .cosets import (CosetCertificate, CosetEnumeration, CosetTable, FiniteSolver,
+                     enumerate_cosets, order)
 from .errors import EnumerationBudgetError
 # 5: recognition
 from .recognition import Recognition, RecognitionSearch, recognize
@@ -81,5 +82,5 @@ __all__ = [
     "Runner", "OrderingRace", "DehnSearch", "RecognitionSearch",
     # coset enumeration, orders, the finite solver (issue 16, parts 1-2)
     "CosetEnumeration", "CosetTable", "CosetCertificate", "enumerate_cosets",
-    "EnumerationBudgetError",
+    "EnumerationBudgetError", "FiniteSolver", "order",
 ]

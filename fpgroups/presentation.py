@@ -372,6 +372,12 @@ class Presentation:
         from .interop.sympy import from_sympy
         return from_sympy(group)
 
+    # -- the order (implemented in fpgroups.cosets) -------------------------------------
+    def order(self, **options) -> int | float:
+        """Return the group's order, proven (see :func:`fpgroups.cosets.order`)."""
+        from .cosets.order import order
+        return order(self, **options)
+
     def to_dict(self) -> dict:
         """Return a JSON-friendly dict: generators and relators as text."""
         return {"generators": list(self._generators),

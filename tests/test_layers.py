@@ -40,7 +40,8 @@ LAYERS = {
 }
 
 #: (importer, imported) pairs allowed against the layer order.
-SANCTIONED = {("fpgroups.presentation", "fpgroups.interop")}
+SANCTIONED = {("fpgroups.presentation", "fpgroups.interop"),
+              ("fpgroups.presentation", "fpgroups.cosets")}
 
 
 def _module_name(path: Path) -> str:
@@ -207,7 +208,8 @@ def _top_level_imports(tree: ast.Module) -> set[int]:
 
 
 #: function-level imports of our own modules that are allowed: Presentation's I/O methods
-LAZY_OK = {("fpgroups.presentation", "fpgroups.interop")}
+LAZY_OK = {("fpgroups.presentation", "fpgroups.interop"),
+           ("fpgroups.presentation", "fpgroups.cosets")}
 
 
 @pytest.mark.parametrize("package", PACKAGES)

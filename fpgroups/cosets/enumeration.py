@@ -50,7 +50,7 @@ from .._runner import Runner
 from ..errors import EnumerationBudgetError, InvalidArgumentError, VerificationError
 from ..presentation import Presentation, WordInput
 from ..words import Word
-from .table import CHECKS, CosetCertificate, CosetTable, column_of, verify_table
+from .table import CHECKS, ENUMERATED, CosetCertificate, CosetTable, column_of, verify_table
 
 __all__ = ["CosetEnumeration", "enumerate_cosets", "MAX_COSETS", "STRATEGIES"]
 
@@ -136,8 +136,8 @@ class CosetEnumeration(Runner):
             if core:
                 rels.append(tuple(column_of(x) for x in core))
         rels.sort(key=len)
-        self._rels = rels
         self._subs = [tuple(column_of(x) for x in w) for w in words if w]
+        self._cols: list[list[int]] = [[] for _ in range(ncols)]
         rot: list[list[tuple[int, ...]]] = [[] for _ in range(ncols)]
         seen: set[tuple[int, ...]] = set()
         for r in rels:
@@ -148,9 +148,10 @@ class CosetEnumeration(Runner):
                     if t not in seen:
                         seen.add(t)
                         rot[t[0]].append(t)
-        self._rot = rot
+        self._rot = [[self._trace(t) for t in ts] for ts in rot]
+        self._rels = [self._trace(r) for r in rels]
+        self._subs = [self._trace(w) for w in self._subs]
         self._cap = 0
-        self._cols: list[list[int]] = [[] for _ in range(ncols)]
         self._p: list[int] = []
         self._n = 0                 # rows in use (live and dead)
         self._queue: list[int] = []  # coincidence queue (dead cosets to process)
@@ -260,15 +261,19 @@ class CosetEnumeration(Runner):
             self._dropped = True
 
     # -- scanning --------------------------------------------------------------------
-    def _scan_fill(self, c: int, r: tuple[int, ...]) -> None:
-        """Trace r at c forwards and backwards, defining cosets until it closes (HLT)."""
+    def _trace(self, r: tuple[int, ...]) -> tuple:
+        """Return ``(r, forward columns, backward columns)``: the lists a scan indexes."""
         cols = self._cols
-        inv = self._inv
+        return (r, [cols[x] for x in r], [cols[x ^ 1] for x in r])
+
+    def _scan_fill(self, c: int, tr: tuple) -> None:
+        """Trace a relator at c forwards and backwards, defining cosets until it closes (HLT)."""
+        r, fwd, bwd = tr
         f = b = c
         i, j = 0, len(r) - 1
         while True:
             while i <= j:
-                t = cols[r[i]][f]
+                t = fwd[i][f]
                 if t < 0:
                     break
                 f = t
@@ -278,7 +283,7 @@ class CosetEnumeration(Runner):
                     self._coincidence(f, b)
                 return
             while j >= i:
-                t = cols[inv[r[j]]][b]
+                t = bwd[j][b]
                 if t < 0:
                     break
                 b = t
@@ -287,33 +292,34 @@ class CosetEnumeration(Runner):
                 self._coincidence(f, b)
                 return
             if i == j:
-                x = r[i]
-                cols[x][f] = b
-                cols[inv[x]][b] = f
+                fwd[i][f] = b
+                bwd[i][b] = f
                 if self.strategy == "felsch":
-                    self._push(f, x)
+                    self._push(f, r[i])
                 return
             f = self._define(f, r[i])
             i += 1
 
-    def _scan_deduce(self, c: int, r: tuple[int, ...]) -> None:
-        """Trace r at c without defining: a one-letter gap is a deduction, a clash a coincidence."""
-        cols = self._cols
-        inv = self._inv
-        f = b = c
-        i, j = 0, len(r) - 1
-        while i <= j:
-            t = cols[r[i]][f]
+    def _scan_deduce(self, c: int, tr: tuple) -> None:
+        """Trace a relator at c, defining nothing: a one-letter gap is a deduction, a clash a
+        coincidence."""
+        r, fwd, bwd = tr
+        f = c
+        i = 0
+        for col in fwd:
+            t = col[f]
             if t < 0:
                 break
             f = t
             i += 1
         else:
-            if f != b:
-                self._coincidence(f, b)
+            if f != c:
+                self._coincidence(f, c)
             return
+        b = c
+        j = len(r) - 1
         while j >= i:
-            t = cols[inv[r[j]]][b]
+            t = bwd[j][b]
             if t < 0:
                 break
             b = t
@@ -322,10 +328,9 @@ class CosetEnumeration(Runner):
             self._coincidence(f, b)
             return
         if i == j:
-            x = r[i]
-            cols[x][f] = b
-            cols[inv[x]][b] = f
-            self._push(f, x)
+            fwd[i][f] = b
+            bwd[i][b] = f
+            self._push(f, r[i])
 
     # -- coincidences (Holt, Handbook of CGT, §5.1.3) -----------------------------------
     def _rep(self, c: int) -> int:
@@ -550,7 +555,8 @@ class CosetEnumeration(Runner):
             return
         cert = CosetCertificate(n, CHECKS, self.strategy, self.defined, self.max_active,
                                 self.defined - n)
-        self._table = CosetTable(self.presentation, self.subgroup, table, certificate=cert)
+        self._table = CosetTable(self.presentation, self.subgroup, table, certificate=cert,
+                                 provenance=ENUMERATED)
         self._phase = "done"
 
 

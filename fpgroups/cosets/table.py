@@ -52,6 +52,10 @@ from ..words import Word
 __all__ = ["CosetTable", "CosetCertificate", "verify_table", "column_of"]
 
 
+#: The provenance the enumeration stamps on the tables it finishes (see ``enumerated``).
+ENUMERATED = object()
+
+
 def column_of(letter: int) -> int:
     """Return the table column of a letter: ``2 (i - 1)`` for ``+i``, ``2 (i - 1) + 1`` for ``-i``.
 
@@ -218,6 +222,7 @@ class CosetTable:
     table: np.ndarray = field(repr=False)
     certificate: CosetCertificate | None = field(default=None, repr=False)
     standardize: bool = field(default=True, repr=False)
+    provenance: object = field(default=None, repr=False)
     _cache: dict = field(default_factory=dict, repr=False, compare=False)
 
     def __post_init__(self) -> None:
@@ -241,6 +246,16 @@ class CosetTable:
             raise VerificationError(f"the certificate claims index {cert.index}, the table has "
                                     f"{t.shape[0]} rows", "index")
         object.__setattr__(self, "certificate", cert)
+
+    @property
+    def enumerated(self) -> bool:
+        """True when the table comes from our enumeration, whose soundness gives index <= n.
+
+        A table built by hand is only verified as an action (index >= n; see the module's
+        notes): it may be the action on the cosets of a larger subgroup, so it proves the
+        lower bound alone, and :class:`~fpgroups.cosets.FiniteSolver` refuses it.
+        """
+        return self.provenance is ENUMERATED
 
     @property
     def index(self) -> int:
