@@ -5,16 +5,24 @@ The methods are tried in the order of :data:`METHODS` (a registry of named build
 
 1. ``standard-form``: a group recognized as ``Z^m x F_k`` gets linear-time normal forms
    through a verified isomorphism;
-2. ``knuth-bendix``: an ordering search for a confluent rewriting system on the
+2. ``coset-enumeration``: when the abelianization is finite, Todd–Coxeter over the trivial
+   subgroup on the simplified presentation, within :data:`COSET_SHARE` of the budget and at
+   most :data:`COSETS_PER_SECOND` cosets a second of budget; the verified regular
+   representation gives a canonical, complete :class:`~fpgroups.cosets.FiniteSolver` whose
+   normal forms cost one table lookup a letter (first, within a share: after Knuth–Bendix
+   nothing is left of the budget, and a small finite group is enumerated in milliseconds;
+   on the order-480 presentation with relators of 120 letters enumeration explodes, HLT
+   defining 14 million cosets, and completion answers in the rest of the budget);
+3. ``knuth-bendix``: an ordering search for a confluent rewriting system on the
    Tietze-simplified presentation, on P itself, and on the simplified one with a generator
    added (:class:`~fpgroups.rewriting.RewritingSolver`, through an
    :class:`~fpgroups.solvers.IsomorphicSolver` when the system is for another
    presentation);
-3. ``dehn``: Dehn's algorithm when proven complete (C'(1/6)); with ``dehn_hypothesis=``,
+4. ``dehn``: Dehn's algorithm when proven complete (C'(1/6)); with ``dehn_hypothesis=``,
    a hypothesis the caller names that :func:`~fpgroups.dehn.check_dehn` could not refute
    gives Dehn's algorithm with the hypothesis recorded and ``complete=None`` (assumed,
    never reported complete);
-4. ``dehn-incomplete``: Dehn's algorithm with ``complete=None`` and an
+5. ``dehn-incomplete``: Dehn's algorithm with ``complete=None`` and an
    :class:`~fpgroups.solvers.IncompleteSolverWarning`.
 
 **One budget.** ``budget`` seconds are one deadline for the whole call, passed to every
@@ -45,7 +53,7 @@ Examples
 >>> s.equal("a b b^-1", "a"), s.is_identity("a b")
 (True, False)
 >>> [name for name, _ in METHODS]
-['standard-form', 'knuth-bendix', 'dehn', 'dehn-incomplete']
+['standard-form', 'coset-enumeration', 'knuth-bendix', 'dehn', 'dehn-incomplete']
 """
 
 from __future__ import annotations
@@ -57,8 +65,9 @@ from collections.abc import Callable, Iterator
 from typing import Any
 
 from ._runner import deadline_after, seconds_left
+from .cosets import FiniteSolver, enumerate_cosets
 from .dehn import DehnSolver, check_dehn
-from .errors import BudgetExceededError, FPGroupsError, SolverError
+from .errors import BudgetExceededError, EnumerationBudgetError, FPGroupsError, SolverError
 from .homomorphism import set_default_decider
 from .invariants import abelian_invariants
 from .presentation import Presentation
@@ -80,7 +89,7 @@ from .solvers import (
 from .tietze import simplify as _simplify
 
 __all__ = ["word_problem", "METHODS", "clear_cache", "KB_STEPS_PER_SECOND",
-           "SIMPLIFY_STEPS_PER_SECOND"]
+           "SIMPLIFY_STEPS_PER_SECOND", "COSETS_PER_SECOND", "COSET_SHARE"]
 
 
 def word_problem(P: Presentation, budget: float = 2.0, *, processes: int = 1,
@@ -94,7 +103,11 @@ def word_problem(P: Presentation, budget: float = 2.0, *, processes: int = 1,
        (the robots' group is ``Z x F2``) gets linear-time normal forms through the
        verified isomorphism (:class:`~fpgroups.solvers.direct_product.DirectProductSolver`,
        ``method='standard-form'``, canonical and complete). ``recognize=False`` skips it.
-    2. Simplify by Tietze moves (tracked isomorphism ``iso: P -> Q``), search orderings for
+    2. Simplify by Tietze moves (tracked isomorphism ``iso: P -> Q``). When Q's
+       abelianization is finite, enumerate Q's elements (Todd–Coxeter) within a share of
+       the budget: the verified regular representation gives a
+       :class:`~fpgroups.cosets.FiniteSolver` (``method='coset-enumeration'``, canonical
+       and complete), through ``iso`` when needed. Otherwise search orderings for
        a confluent rewriting system of Q (then of P itself, then of Q with one generator
        added by a Tietze move); on success a :class:`RewritingSolver`, through ``iso``
        when needed: ``canonical=True, complete=True, method='knuth-bendix'``, certificate
@@ -343,6 +356,44 @@ def _knuth_bendix_method(P: Presentation, budget: float = 2.0, processes: int = 
     return inner if iso is None else IsomorphicSolver(P, iso, inner)
 
 
+#: Most cosets the front door's enumeration may define per second of budget (a work bound:
+#: the same presentation gets the same answer on every run unless the clock stops it first).
+COSETS_PER_SECOND = 50_000
+
+#: Share of the budget the coset enumeration may take (before Knuth-Bendix).
+COSET_SHARE = 0.25
+
+
+def _coset_enumeration_method(P: Presentation, budget: float = 2.0, **options
+                              ) -> Solver | None:
+    """The regular representation by Todd–Coxeter, when the abelianization is finite."""
+    shared = _shared_of(P, options)
+    simple = shared.simplified()
+    Q, iso = simple if simple is not None else (P, None)
+    if Q.total_length() >= P.total_length():
+        Q, iso = P, None    # Todd-Coxeter is faster on short relators than on few generators
+    end = shared.left() - COSET_SHARE * budget     # what is left when the share is spent
+    try:
+        invariants = abelian_invariants(Q, max_seconds=max(0.0, shared.left() - end))
+    except BudgetExceededError:
+        return None
+    if 0 in invariants:
+        return None     # Z is a quotient: infinite
+    # the table's verification and numbering after the run cost about a tenth of it
+    seconds = 0.85 * min(shared.left() - end,
+                         shared.left() - shared.dehn_reserve() - 0.05 * budget)
+    if seconds <= 0.01:
+        return None
+    try:
+        table = enumerate_cosets(Q, max_seconds=seconds,
+                                 max_cosets=max(1000, int(COSETS_PER_SECOND * COSET_SHARE
+                                                          * budget)))
+    except EnumerationBudgetError:
+        return None
+    inner = FiniteSolver(table)
+    return inner if iso is None or Q == P else IsomorphicSolver(P, iso, inner)
+
+
 def _dehn_method(P: Presentation, dehn_hypothesis: str | None = None, **options
                  ) -> Solver | None:
     """Dehn's algorithm when proven complete on P, or assumed by the caller's opt-in; else None.
@@ -390,6 +441,7 @@ def _dehn_incomplete(P: Presentation, **options) -> Solver | None:
 #: ``build(P, **options)`` returns a Solver or None. The first solver returned wins.
 METHODS: list[tuple[str, Callable[..., Solver | None]]] = [
     ("standard-form", _standard_form_method),
+    ("coset-enumeration", _coset_enumeration_method),
     ("knuth-bendix", _knuth_bendix_method),
     ("dehn", _dehn_method),
     ("dehn-incomplete", _dehn_incomplete),

@@ -15,7 +15,10 @@
     is traced through all cyclic conjugates of the relators that start with its letter
     (``scan and deduce``): fewer cosets, more scanning.
 ``'auto'``
-    HLT (the faster in time on the groups of the benchmarks).
+    HLT while it has defined at most :data:`AUTO_SWITCH` cosets (small enumerations, where
+    it is the fastest), then Felsch on the same table after a lookahead pass (HLT's
+    definitions grow the table 10 to 30 times past the index on M12 and F(2,7): Felsch
+    finishes them 3 to 5 times sooner).
 
 Coincidences are processed by Holt's union–find routine (the queue is kept between runs, so
 a budget can stop it); dead rows are compacted away when the table is full and at the end.
@@ -46,7 +49,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from .._runner import Runner
+from .._runner import OutOfBudget, Runner
 from ..errors import EnumerationBudgetError, InvalidArgumentError, VerificationError
 from ..presentation import Presentation, WordInput
 from ..words import Word
@@ -59,6 +62,9 @@ __all__ = ["CosetEnumeration", "enumerate_cosets", "MAX_COSETS", "STRATEGIES"]
 MAX_COSETS = 4_000_000
 
 STRATEGIES = ("auto", "hlt", "felsch")
+
+#: Cosets HLT may define under ``strategy='auto'`` before the run goes on with Felsch.
+AUTO_SWITCH = 20_000
 
 #: Most deductions kept waiting in Felsch's stack; beyond it they are dropped and a full
 #: scan of the table before the end finds what they would have (ACE's ``dsiz``).
@@ -126,6 +132,7 @@ class CosetEnumeration(Runner):
         self.presentation = presentation
         self.subgroup = words
         self.strategy = "hlt" if strategy == "auto" else strategy
+        self._auto = strategy == "auto"
         self.max_cosets = max_cosets
         ncols = 2 * presentation.n_generators
         self._ncols = ncols
@@ -150,6 +157,9 @@ class CosetEnumeration(Runner):
                         rot[t[0]].append(t)
         self._rot = [[self._trace(t) for t in ts] for ts in rot]
         self._rels = [self._trace(r) for r in rels]
+        # cosets per step: about 20,000 letters traced, so the clock is read often enough
+        # to keep a budget within a few milliseconds whatever the relators' length
+        self._batch = max(1, min(256, 20_000 // max(1, sum(map(len, rels)))))
         self._subs = [self._trace(w) for w in self._subs]
         self._cap = 0
         self._p: list[int] = []
@@ -162,6 +172,9 @@ class CosetEnumeration(Runner):
         self._phase = "start"       # start -> main -> close -> done
         self._full = False
         self._table: CosetTable | None = None
+        self._la: int | None = None     # position of a lookahead pass under way
+        self._la_then = ""
+        self._la_before = 0
         self.defined = 0
         self.coincidences = 0
         self.max_active = 0
@@ -185,8 +198,11 @@ class CosetEnumeration(Runner):
     def _step(self) -> None:
         if self._qpos < len(self._queue):
             self._process_queue()
+        if self._la is not None:
+            self._lookahead(self._la_then)      # a pass a budget stopped: finish it first
+            return
         units = self._steps_left()
-        units = 256 if units is None else max(1, min(256, units))
+        units = self._batch if units is None else max(1, min(self._batch, units))
         try:
             if self._phase == "start":
                 for w in self._subs:
@@ -397,6 +413,9 @@ class CosetEnumeration(Runner):
         scan = self._scan_fill
         ncols = self._ncols
         done = 0
+        if self._auto and self.defined > AUTO_SWITCH:
+            self._lookahead("switch")
+            return
         while done < units:
             c = self._c
             if c >= self._n:
@@ -417,36 +436,59 @@ class CosetEnumeration(Runner):
 
     def _on_full(self) -> None:
         """Make room in a full table: trace every relator everywhere, then compact."""
-        before = self.active
-        self._lookahead()
-        self._compact()
-        if self.active >= before and self._n >= self.max_cosets:
-            self._full = True
+        self._lookahead("full")
 
-    def _lookahead(self) -> None:
-        """Trace every relator at every live coset without defining (deductions only)."""
+    def _lookahead(self, then: str) -> None:
+        """Trace every relator at every live coset without defining, then act on ``then``.
+
+        Resumable: a budget that stops the pass keeps its position (``_la``), and the next
+        step goes on from there before doing ``then`` ('switch' to Felsch, make room in a
+        'full' table, or rescan after a failed 'close').
+        """
+        if self._la is None:
+            self._la = 0
+            self._la_then = then
+            self._la_before = self.active
         p = self._p
         rels = self._rels
         scan = self._scan_deduce
         strategy, self.strategy = self.strategy, "lookahead"   # no deduction stack here
         try:
-            for c in range(self._n):
-                if c & 255 == 255:
-                    self.steps += 256
+            batch = self._batch
+            c = self._la
+            while c < self._n:
+                if c % batch == 0:
+                    self._la = c
+                    self.steps += batch
                     self._check_budget()
-                if p[c] != c:
-                    continue
-                for r in rels:
-                    scan(c, r)
-                    if p[c] != c:
-                        break
-            for w in self._subs:
-                if p[0] == 0:
+                if p[c] == c:
+                    for r in rels:
+                        scan(c, r)
+                        if p[c] != c:
+                            break
+                c += 1
+            if p[0] == 0:
+                for w in self._subs:
                     scan(0, w)
         finally:
             self.strategy = strategy
-        self._deductions.clear()
-        self._dropped = False
+        self._la = None
+        then = self._la_then
+        if then != "switch":
+            self._deductions.clear()
+            self._dropped = False
+        if self._qpos < len(self._queue):
+            self._process_queue()
+        self._compact()
+        if then == "switch":
+            self.strategy = "felsch"
+            self._c = 0
+        elif then == "full":
+            if self.active >= self._la_before and self._n >= self.max_cosets:
+                self._full = True
+        else:
+            self._c = 0
+            self._phase = "main"
 
     def _compact(self) -> None:
         """Renumber the live cosets 0..active-1 in order, dropping the dead rows."""
@@ -510,20 +552,28 @@ class CosetEnumeration(Runner):
         inv = self._inv
         rot = self._rot
         scan = self._scan_deduce
+        count = 0
         while stack:
+            count += 1
+            if count & 31 == 0:
+                self._check_budget()    # the stack is kept: the next run goes on with it
             c, x = stack.pop()
             if p[c] != c:
                 continue
-            for r in rot[x]:
-                scan(c, r)
-                if p[c] != c:
-                    break
-            d = cols[x][c]
-            if d >= 0 and p[d] == d:
-                for r in rot[inv[x]]:
-                    scan(d, r)
-                    if p[d] != d:
+            try:
+                for r in rot[x]:
+                    scan(c, r)
+                    if p[c] != c:
                         break
+                d = cols[x][c]
+                if d >= 0 and p[d] == d:
+                    for r in rot[inv[x]]:
+                        scan(d, r)
+                        if p[d] != d:
+                            break
+            except OutOfBudget:
+                stack.append((c, x))    # stopped inside a coincidence: trace it again later
+                raise
         if self._subs and p[0] == 0:
             for w in self._subs:
                 scan(0, w)
@@ -548,10 +598,7 @@ class CosetEnumeration(Runner):
         except VerificationError as err:
             if err.check not in ("relator", "subgroup"):
                 raise
-            self._lookahead()       # a relator fails somewhere: trace them all
-            self._compact()
-            self._c = 0
-            self._phase = "main"
+            self._lookahead("close")    # a relator fails somewhere: trace them all
             return
         cert = CosetCertificate(n, CHECKS, self.strategy, self.defined, self.max_active,
                                 self.defined - n)

@@ -174,7 +174,8 @@ def order(P: Presentation, *, max_seconds: float | None = 10.0, max_cosets: int 
         if current is None and kb is None:
             break
     runner = current or first
-    why = (f"max_seconds={max_seconds}" if (seconds_left(deadline) or 1) <= 0
+    left = seconds_left(deadline)
+    why = (f"max_seconds={max_seconds}" if left is not None and left <= 0
            else f"max_cosets={max_cosets}")
     raise EnumerationBudgetError(
         f"the order was not found within {why}: coset enumeration "

@@ -59,10 +59,8 @@ class FiniteSolver(Solver):
         if not table.enumerated:
             raise SolverError("FiniteSolver needs a table from enumerate_cosets: a table built "
                               "by hand proves only that the index is at least its size")
-        table.verify()
-        super().__init__(table.presentation)
+        super().__init__(table.presentation)   # the table was verified when it was built
         self.table = table
-        self._words = table.transversal()
 
     @classmethod
     def build(cls, P: Presentation, *, max_seconds: float | None = None,
@@ -88,4 +86,4 @@ class FiniteSolver(Solver):
                 "certificate": self.table.certificate}
 
     def _reduce(self, word: Word) -> Word:
-        return self._words[self.table.coset_of(word)]
+        return self.table.transversal()[self.table.coset_of(word)]   # cached by the table

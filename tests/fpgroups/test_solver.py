@@ -17,9 +17,12 @@ from fpgroups.solvers.base import FreeSolver, IncompleteSolverWarning, Isomorphi
 from fpgroups.rewriting.system import RewritingSolver
 from fpgroups.front_door import word_problem
 
+#: Finite groups of the catalogue: the front door enumerates their elements (Todd-Coxeter).
+FINITE_GROUPS = {"S3": 6, "Q8": 8, "D10": 10, "S4": 24, "A5": 60, "Fib25": 11}
+
 #: Groups where the front door must find a confluent rewriting system.
 KB_GROUPS = [n for n in examples.names()
-             if n not in ("F1", "F2", "F3", "B4", "figure_eight")]
+             if n not in ("F1", "F2", "F3", "B4", "figure_eight", *FINITE_GROUPS)]
 
 
 def words(n_gens, max_size=25):
@@ -77,11 +80,33 @@ def test_finite_groups_orders_through_the_front_door(solvers):
     for name in ("S3", "Q8", "D10", "S4", "A5", "Fib25"):
         s = solvers[name]
         order = examples.get(name).facts["order"]
-        system = s.inner.system if isinstance(s, IsomorphicSolver) else s.system
-        assert system.size() == order, name
+        inner = s.inner if isinstance(s, IsomorphicSolver) else s
+        assert inner.size() == order == FINITE_GROUPS[name], name   # the regular table
 
 
 # -- the robots -------------------------------------------------------------------------
+@pytest.mark.parametrize("name", sorted(FINITE_GROUPS))
+def test_front_door_enumerates_finite_groups(solvers, name):
+    """The regular representation answers, and agrees with a confluent rewriting system."""
+    import random
+    s = solvers[name]
+    assert (s.method, s.canonical, s.complete) == ("coset-enumeration", True, True)
+    inner = s.inner if isinstance(s, IsomorphicSolver) else s
+    assert inner.size() == FINITE_GROUPS[name]
+    P = examples.get(name).presentation
+    rws = knuth_bendix(P, max_seconds=20)
+    assert rws.confluent and rws.size() == FINITE_GROUPS[name]
+    rng = random.Random(name)
+    n = P.n_generators
+    for _ in range(200):
+        u, v = (fg.Word([rng.choice([i for i in range(-n, n + 1) if i])
+                         for _ in range(rng.randint(0, 12))]) for _ in range(2))
+        assert s.equal(u, v) is (rws.normal_form(u) == rws.normal_form(v))
+        assert s.normal_form(u) == s.normal_form(s.normal_form(u))
+    for r in P.relators:
+        assert s.is_identity(r) is True
+
+
 def _z_x_f2_normal_form(standard, v):
     """Independent normal form in <a, p, q | [a, p], [a, q]>: (a-exponent, free part)."""
     a = standard.index("a")
