@@ -366,7 +366,7 @@ COSET_SHARE = 0.25
 
 def _coset_enumeration_method(P: Presentation, budget: float = 2.0, **options
                               ) -> Solver | None:
-    """The regular representation by Todd–Coxeter, when the abelianization is finite."""
+    """Enumerate the elements (Todd–Coxeter) when the abelianization is finite."""
     shared = _shared_of(P, options)
     simple = shared.simplified()
     Q, iso = simple if simple is not None else (P, None)

@@ -317,8 +317,7 @@ class CosetEnumeration(Runner):
             i += 1
 
     def _scan_deduce(self, c: int, tr: tuple) -> None:
-        """Trace a relator at c, defining nothing: a one-letter gap is a deduction, a clash a
-        coincidence."""
+        """Trace a relator at c, defining nothing: a one-letter gap is a deduction."""
         r, fwd, bwd = tr
         f = c
         i = 0

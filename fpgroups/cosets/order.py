@@ -141,7 +141,8 @@ def order(P: Presentation, *, max_seconds: float | None = 10.0, max_cosets: int 
     first = CosetEnumeration(P, [power[0]] if power else [], strategy=strategy,
                              max_cosets=max_cosets)
     current = first
-    kb = KnuthBendix(P) if knuth_bendix else None
+    kb: KnuthBendix | None = None    # built after the first turn: small groups need none
+    first_turn = True
     while True:
         left = seconds_left(deadline)
         if left is not None and left <= 0:
@@ -163,6 +164,9 @@ def order(P: Presentation, *, max_seconds: float | None = 10.0, max_cosets: int 
                     current = CosetEnumeration(P, [], strategy=strategy, max_cosets=max_cosets)
                 else:
                     current = None
+        if first_turn:
+            first_turn = False
+            kb = KnuthBendix(P) if knuth_bendix else None
         if kb is not None:
             left = seconds_left(deadline)
             kb.run_for(KB_TURN if left is None else min(KB_TURN, left))
@@ -171,7 +175,7 @@ def order(P: Presentation, *, max_seconds: float | None = 10.0, max_cosets: int 
                     size = RewritingSystem.from_runner(kb).size()
                     return size if size == math.inf else int(size)
                 kb = None
-        if current is None and kb is None:
+        if current is None and kb is None and not first_turn:
             break
     runner = current or first
     left = seconds_left(deadline)

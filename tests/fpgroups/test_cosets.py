@@ -102,3 +102,179 @@ def test_bad_input_names_the_argument():
             enumerate_cosets(A5, **kwargs)
     with pytest.raises(fg.InvalidArgumentError, match="presentation"):
         enumerate_cosets("<a | a^2>")
+
+
+# -- orders ------------------------------------------------------------------------------
+import math  # noqa: E402
+
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+from fpgroups import testing as fg_testing  # noqa: E402
+from fpgroups.cosets import FiniteSolver, order, permutation_order, power_relator  # noqa: E402
+
+SMALL = {"S3": 6, "Q8": 8, "D10": 10, "S4": 24, "A5": 60, "Fib25": 11}
+
+
+@pytest.mark.parametrize("name", sorted(SMALL))
+@pytest.mark.parametrize("knuth_bendix", [False, True])
+def test_orders_of_small_finite_groups(name, knuth_bendix):
+    P = fg.examples.get(name).presentation
+    assert order(P, knuth_bendix=knuth_bendix) == SMALL[name] == P.order()
+
+
+def test_infinite_and_trivial_orders():
+    assert order(fg.Presentation.parse("<a, b | a b a^-1 b^-1>")) == math.inf
+    assert order(fg.Presentation.parse("<a>")) == math.inf
+    assert order(fg.Presentation.parse("<>")) == 1
+    assert order(fg.Presentation.parse("<a, b | a, b>")) == 1
+
+
+def test_order_undecided_within_budget_raises():
+    # the (3,3,3) triangle group: infinite, with finite abelianization, and no finite
+    # confluent shortlex system found in the budget
+    P = fg.Presentation.parse("<a, b | a^3, b^3, (a b)^3>")
+    with pytest.raises(fg.EnumerationBudgetError, match="max_seconds"):
+        order(P, max_seconds=0.3)
+    with pytest.raises(fg.EnumerationBudgetError, match="max_cosets"):
+        order(P, max_seconds=None, knuth_bendix=False, max_cosets=2000)
+
+
+def test_cyclic_subgroup_route_needs_the_full_power():
+    # the Klein four group: u = a with a^6, but |a| = 2, and a's permutation of the two
+    # cosets of <a> is trivial, so the route must fall back to the trivial subgroup
+    P = fg.Presentation.parse("<a, b | a^6, b^2, (a b)^2, a^2>")
+    assert power_relator(P) == (fg.Word([1]), 6)
+    T = enumerate_cosets(P, ["a"])
+    assert permutation_order(T, fg.Word([1])) == 1
+    assert order(P, knuth_bendix=False) == 4
+
+
+def test_sympy_agrees_on_orders():
+    from sympy.combinatorics.fp_groups import FpGroup  # noqa: F401 (sympy: a base dependency)
+    for text in ["<a, b | a^2, b^3, (a b)^4>", "<a, b | a^3, b^3, (a b)^2>",
+                 "<a, b | a^4, b^2, (a b)^2>", "<a, b, c | a^2, b^2, c^2, (a b)^3, (b c)^3, "
+                 "(a c)^2>", "<a, b | a^5, b^5, a b a^-1 b^-1>"]:
+        P = fg.Presentation.parse(text)
+        assert order(P, knuth_bendix=False) == P.to_sympy().order(), text
+
+
+@settings(max_examples=12, deadline=None, database=None)
+@given(data=st.data())
+def test_orders_are_invariant_under_tietze_chains(data):
+    name = data.draw(st.sampled_from(["S3", "Q8", "D10", "A5"]))
+    P = fg.examples.get(name).presentation
+    Q, iso = data.draw(fg_testing.tietze_chains(P, max_moves=4))
+    assert order(Q, knuth_bendix=False, max_seconds=60) == SMALL[name]
+
+
+# -- the finite solver -------------------------------------------------------------------
+@settings(max_examples=40, deadline=None, database=None)
+@given(data=st.data())
+def test_finite_solver_agrees_with_knuth_bendix(data):
+    name = data.draw(st.sampled_from(sorted(SMALL)))
+    P = fg.examples.get(name).presentation
+    s, rws = _finite_and_kb(name)
+    u = data.draw(fg_testing.words(P, max_length=30))
+    v = data.draw(fg_testing.words(P, max_length=30))
+    same = rws.normal_form(u) == rws.normal_form(v)
+    assert s.equal(u, v) is same
+    assert (s.normal_form(u) == s.normal_form(v)) is same
+    assert s.table.coset_of(s.normal_form(u)) == s.element(u)
+
+
+_SOLVERS: dict = {}
+
+
+def _finite_and_kb(name):
+    if name not in _SOLVERS:
+        P = fg.examples.get(name).presentation
+        rws = fg.knuth_bendix(P, max_seconds=20)
+        assert rws.confluent
+        _SOLVERS[name] = (FiniteSolver.build(P), rws)
+    return _SOLVERS[name]
+
+
+def test_finite_solver_normal_forms_are_shortlex_least():
+    s, _ = _finite_and_kb("S4")
+    assert s.size() == 24 and s.method == "coset-enumeration" and s.certificate["order"] == 24
+    forms = s.table.transversal()
+    assert len(set(forms)) == 24 and s.normal_form("") == fg.Word()
+    for w in forms:
+        assert s.normal_form(w) == w
+
+
+def test_finite_solver_refuses_what_it_cannot_prove():
+    P = fg.Presentation.parse("<a | a^4>")
+    # a hand-made action on 2 points: valid (a^4 fixes both) but not the regular one
+    hand = CosetTable(P, (), np.array([[1, 1], [0, 0]]))
+    assert not hand.enumerated
+    with pytest.raises(fg.SolverError, match="by hand"):
+        FiniteSolver(hand)
+    with pytest.raises(fg.SolverError, match="trivial subgroup"):
+        FiniteSolver(enumerate_cosets(P, ["a^2"]))
+    with pytest.raises(fg.SolverError):
+        FiniteSolver("not a table")
+    assert FiniteSolver(enumerate_cosets(P)).size() == 4
+
+
+def test_runner_contract_resumes_to_the_same_index():
+    P = fg.Presentation.parse("<a, b | a^2, b^3, (a b)^7, [a, b]^4>")
+    for strategy in ("hlt", "felsch", "auto"):
+        E = CosetEnumeration(P, strategy=strategy)
+        E.run(max_steps=3)
+        assert E.stopped_by == "steps" and not E.finished
+        with pytest.raises(fg.EnumerationBudgetError):
+            E.result()
+        E.run_until(lambda r: r.defined > 50)
+        E.run_for(30)
+        assert E.finished and E.stopped_by == "finished" and E.result().index == 168
+
+
+def test_m12_over_a_cyclic_subgroup():
+    """M12's order from 8,640 cosets of <a b> (|a b| = 11 shown by its permutation)."""
+    P = fg.Presentation.parse("<a, b | a^2, b^3, (a b)^11, [a, b]^6, (a b a b a b^-1)^6>")
+    T = enumerate_cosets(P, ["a b"], max_seconds=120)
+    assert T.index == 8640 and permutation_order(T, P.word("a b")) == 11
+
+
+# -- the command line --------------------------------------------------------------------
+def test_cli_order_and_cosets(capsys):
+    from fpgroups.cli import main
+    assert main(["order", "A5", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["order"] == 60
+    assert main(["order", "Z2"]) == 0
+    assert "infinite" in capsys.readouterr().out
+    assert main(["cosets", "<a, b | a^2, b^3, (a b)^5>", "--subgroup", "b", "--table",
+                 "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["index"] == 20 and len(data["table"]) == 20
+    assert main(["cosets", "<a, b | a^2, b^3, (a b)^5>", "--subgroup", "a, b"]) == 0
+    assert "index         1" in capsys.readouterr().out
+    assert main(["cosets", "A5", "--subgroup", "c"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "unknown generator 'c'" in err
+    assert main(["cosets", "Z2", "--max-cosets", "100"]) == 2
+    assert "max_cosets=100" in capsys.readouterr().err
+    assert main(["order", "<a, b | a^3, b^3, (a b)^3>", "--budget", "0.2"]) == 2
+    assert "not found" in capsys.readouterr().err
+
+
+# -- the front door keeps its budget ---------------------------------------------------------
+@pytest.mark.parametrize("which", ["order480", "M12"])
+def test_front_door_keeps_its_budget_on_finite_groups(which):
+    """Issue 16: relators of length 120 made the front door overrun its 2 s budget."""
+    import time
+    import warnings
+    from _support.long_relators import order_480_with_long_relators
+    P = (order_480_with_long_relators() if which == "order480" else
+         fg.Presentation.parse("<a, b | a^2, b^3, (a b)^11, [a, b]^6, (a b a b a b^-1)^6>"))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", fg.IncompleteSolverWarning)
+        start = time.perf_counter()
+        s = fg.word_problem(P, budget=2.0, cache=False)
+        elapsed = time.perf_counter() - start
+    assert elapsed <= 1.1 * 2.0 + 0.2, f"{which}: {elapsed:.2f} s for a budget of 2 s"
+    for r in P.relators:
+        assert s.is_identity(r) is True
+    assert s.complete in (True, None) and s.is_identity("a") is not True
