@@ -431,7 +431,7 @@ class CosetEnumeration(Runner):
                             self._define(c, x)
             self._c = c + 1
             done += 1
-        self.steps += done
+            self.steps += 1
 
     def _on_full(self) -> None:
         """Make room in a full table: trace every relator everywhere, then compact."""
@@ -525,7 +525,7 @@ class CosetEnumeration(Runner):
             c, x = hole
             self._define(c, x)
             done += 1
-        self.steps += done
+            self.steps += 1
         self._process_deductions()
 
     def _first_hole(self) -> tuple[int, int] | None:

@@ -17,6 +17,7 @@ from fpgroups import examples
 from fpgroups._runner import STOP_REASONS, Runner
 from fpgroups.dehn._diagram_search import DehnSearch
 from fpgroups.errors import BudgetExceededError, FPGroupsError
+from fpgroups.cosets import CosetEnumeration
 from fpgroups.recognition import RecognitionSearch
 from fpgroups.rewriting.completion import KnuthBendix
 from fpgroups.rewriting.ordering_search import OrderingRace, candidate_orderings, search_orderings
@@ -50,6 +51,15 @@ def _recognition_outcome(search):
     return None if r is None else (r.name, str(r.standard), str(r.iso.forward) if r.iso else None)
 
 
+def _cosets_outcome(E):
+    T = E.result() if E.finished else None
+    return None if T is None else (T.index, T.table.tobytes())
+
+
+_PSL27 = fg.Presentation.parse("<a, b | a^2, b^3, (a b)^7, [a, b]^4>")
+_TRIANGLE_333 = fg.Presentation.parse("<a, b | a^3, b^3, (a b)^3>")   # infinite
+
+
 # name: (make on an input it finishes on, outcome, make on a hard input)
 RUNNERS = {
     "knuth-bendix": (lambda: KnuthBendix(_P("BS12"), "recursive"), _kb_outcome,
@@ -60,8 +70,10 @@ RUNNERS = {
                     lambda: DehnSearch(_P("ZxZ2"), 20, 10**9)),
     "recognition": (lambda: RecognitionSearch(_P("robots3")), _recognition_outcome,
                     lambda: RecognitionSearch(_P("P4"), depth=6, beam=50, max_nodes=10**6)),
+    "coset-enumeration": (lambda: CosetEnumeration(_PSL27), _cosets_outcome,
+                          lambda: CosetEnumeration(_TRIANGLE_333)),
 }
-OWN_BOUNDS = {"max_rules", "max_candidates"}
+OWN_BOUNDS = {"max_rules", "max_candidates", "max_cosets"}
 
 
 @pytest.fixture(params=sorted(RUNNERS))
