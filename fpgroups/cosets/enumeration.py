@@ -55,11 +55,15 @@ from ..presentation import Presentation, WordInput
 from ..words import Word
 from .table import CHECKS, ENUMERATED, CosetCertificate, CosetTable, column_of, verify_table
 
-__all__ = ["CosetEnumeration", "enumerate_cosets", "MAX_COSETS", "STRATEGIES"]
+__all__ = ["CosetEnumeration", "enumerate_cosets", "MAX_COSETS", "MAX_ENTRIES", "STRATEGIES"]
 
 #: Default bound on the table's rows (live and dead before compaction): 4 * 10^6 rows of
 #: two generators take about 0.7 GB while building.
 MAX_COSETS = 4_000_000
+
+#: Default bound on the table's entries (rows times 2 * generators): with more generators
+#: the default row bound shrinks to keep the table within about 1.5 GB.
+MAX_ENTRIES = 16_000_000
 
 STRATEGIES = ("auto", "hlt", "felsch")
 
@@ -84,8 +88,9 @@ class CosetEnumeration(Runner):
     subgroup : sequence of words
         Generators of H (text, letters or Words in the presentation's generators).
     strategy : {'auto', 'hlt', 'felsch'}
-    max_cosets : int
-        Most rows of the table (the runner's own bound, ``stopped_by='max_cosets'``).
+    max_cosets : int, optional
+        Most rows of the table (the runner's own bound, ``stopped_by='max_cosets'``);
+        default :data:`MAX_COSETS`, and at most :data:`MAX_ENTRIES` entries.
 
     Attributes
     ----------
@@ -111,7 +116,7 @@ class CosetEnumeration(Runner):
     """
 
     def __init__(self, presentation: Presentation, subgroup: Sequence[WordInput] = (), *,
-                 strategy: str = "auto", max_cosets: int = MAX_COSETS):
+                 strategy: str = "auto", max_cosets: int | None = None):
         super().__init__()
         if not isinstance(presentation, Presentation):
             raise InvalidArgumentError("presentation must be an fpgroups.Presentation, got "
@@ -119,6 +124,9 @@ class CosetEnumeration(Runner):
         if strategy not in STRATEGIES:
             raise InvalidArgumentError(f"strategy must be one of {', '.join(STRATEGIES)}, got "
                                        f"{strategy!r}")
+        if max_cosets is None:
+            ncols = max(1, 2 * presentation.n_generators)
+            max_cosets = max(1, min(MAX_COSETS, MAX_ENTRIES // ncols))
         if isinstance(max_cosets, bool) or not isinstance(max_cosets, int) or max_cosets < 1:
             raise InvalidArgumentError(f"max_cosets must be a positive integer, got "
                                        f"{max_cosets!r}")
@@ -545,6 +553,16 @@ class CosetEnumeration(Runner):
         return None
 
     def _process_deductions(self) -> None:
+        while True:
+            self._drain_deductions()
+            if not (self._subs and self._p[0] == 0):
+                return
+            for w in self._subs:     # the subgroup's generators at coset 0, again
+                self._scan_deduce(0, w)
+            if not self._deductions:
+                return
+
+    def _drain_deductions(self) -> None:
         stack = self._deductions
         p = self._p
         cols = self._cols
@@ -573,11 +591,6 @@ class CosetEnumeration(Runner):
             except OutOfBudget:
                 stack.append((c, x))    # stopped inside a coincidence: trace it again later
                 raise
-        if self._subs and p[0] == 0:
-            for w in self._subs:
-                scan(0, w)
-            if stack:
-                self._process_deductions()
 
     # -- the end ---------------------------------------------------------------------
     def _close(self) -> None:
@@ -607,7 +620,7 @@ class CosetEnumeration(Runner):
 
 
 def enumerate_cosets(P: Presentation, subgroup: Sequence[WordInput] = (), *,
-                     strategy: str = "auto", max_cosets: int = MAX_COSETS,
+                     strategy: str = "auto", max_cosets: int | None = None,
                      max_seconds: float | None = None, progress=None) -> CosetTable:
     """Enumerate the cosets of ``<subgroup>`` in P; return the verified, complete table.
 
@@ -618,8 +631,9 @@ def enumerate_cosets(P: Presentation, subgroup: Sequence[WordInput] = (), *,
         Generators of H (text like ``"a b"``, letter lists or Words); empty: H = 1, and the
         table is the regular representation.
     strategy : {'auto', 'hlt', 'felsch'}
-    max_cosets : int
-        Most rows of the table (default :data:`MAX_COSETS`).
+    max_cosets : int, optional
+        Most rows of the table (default :data:`MAX_COSETS`, and at most :data:`MAX_ENTRIES`
+        entries).
     max_seconds : float, optional
         Wall-clock budget (None: no bound but ``max_cosets``).
     progress : callable, optional
@@ -652,7 +666,7 @@ def enumerate_cosets(P: Presentation, subgroup: Sequence[WordInput] = (), *,
     E.run_until(None, max_seconds, progress)
     if not E.finished:
         budget = (f"max_seconds={max_seconds}" if E.stopped_by == "time"
-                  else f"max_cosets={max_cosets}")
+                  else f"max_cosets={E.max_cosets}")
         raise EnumerationBudgetError(
             f"coset enumeration stopped by {budget} with {E.active} cosets alive and no "
             "index (an unfinished table bounds nothing)", E, budget)

@@ -39,7 +39,7 @@ from ..invariants import abelian_invariants
 from ..presentation import Presentation
 from ..rewriting import KnuthBendix, RewritingSystem
 from ..words import Word, prefix_function
-from .enumeration import MAX_COSETS, CosetEnumeration
+from .enumeration import CosetEnumeration
 from .table import CosetTable, column_of
 
 __all__ = ["order", "power_relator", "permutation_order"]
@@ -94,7 +94,7 @@ def permutation_order(table: CosetTable, word: Word) -> int:
     return result
 
 
-def order(P: Presentation, *, max_seconds: float | None = 10.0, max_cosets: int = MAX_COSETS,
+def order(P: Presentation, *, max_seconds: float | None = 10.0, max_cosets: int | None = None,
           knuth_bendix: bool = True, strategy: str = "auto",
           progress: Callable[[CosetEnumeration], None] | None = None) -> int | float:
     """Return the order of the group P, proven (an int, or ``math.inf``).
@@ -104,8 +104,8 @@ def order(P: Presentation, *, max_seconds: float | None = 10.0, max_cosets: int 
     P : Presentation
     max_seconds : float or None, default 10
         Wall-clock budget (None: until an enumeration finishes or ``max_cosets`` stops them).
-    max_cosets : int
-        Most rows of each coset table.
+    max_cosets : int, optional
+        Most rows of each coset table (default: that of :class:`CosetEnumeration`).
     knuth_bendix : bool
         Run Knuth–Bendix completion (shortlex) beside the enumeration (default True).
     strategy : {'auto', 'hlt', 'felsch'}
@@ -180,7 +180,7 @@ def order(P: Presentation, *, max_seconds: float | None = 10.0, max_cosets: int 
     runner = current or first
     left = seconds_left(deadline)
     why = (f"max_seconds={max_seconds}" if left is not None and left <= 0
-           else f"max_cosets={max_cosets}")
+           else f"max_cosets={runner.max_cosets}")
     raise EnumerationBudgetError(
         f"the order was not found within {why}: coset enumeration "
         f"({runner.active} cosets alive) and Knuth-Bendix did not finish", runner, why)

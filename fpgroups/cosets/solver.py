@@ -24,7 +24,7 @@ from ..errors import SolverError
 from ..presentation import Presentation
 from ..solvers import Solver
 from ..words import Word
-from .enumeration import MAX_COSETS, enumerate_cosets
+from .enumeration import enumerate_cosets
 from .table import CosetTable
 
 __all__ = ["FiniteSolver"]
@@ -64,7 +64,7 @@ class FiniteSolver(Solver):
 
     @classmethod
     def build(cls, P: Presentation, *, max_seconds: float | None = None,
-              max_cosets: int = MAX_COSETS, strategy: str = "auto") -> FiniteSolver:
+              max_cosets: int | None = None, strategy: str = "auto") -> FiniteSolver:
         """Enumerate the elements of P and return the solver (EnumerationBudgetError if stopped)."""
         return cls(enumerate_cosets(P, (), strategy=strategy, max_cosets=max_cosets,
                                     max_seconds=max_seconds))

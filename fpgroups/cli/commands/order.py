@@ -22,8 +22,9 @@ def add_arguments(parser) -> None:
     parser.add_argument("--budget", type=float, default=10.0, help="seconds (default 10)")
     parser.add_argument("--strategy", default="auto", choices=("auto", "hlt", "felsch"),
                         help="coset enumeration strategy (default auto)")
-    parser.add_argument("--max-cosets", type=int, default=4_000_000,
-                        help="most rows of a coset table (default 4,000,000)")
+    parser.add_argument("--max-cosets", type=int, default=None,
+                        help="most rows of a coset table (default 4,000,000, fewer with "
+                             "more than 2 generators: 16 million entries)")
 
 
 def run(args) -> int:
