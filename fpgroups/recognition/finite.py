@@ -51,7 +51,7 @@ from dataclasses import dataclass
 from functools import lru_cache, partial
 
 from .._runner import deadline_after, seconds_left
-from ..cosets import CosetTable, enumerate_cosets
+from ..cosets import FiniteSolver, enumerate_cosets
 from ..errors import (BudgetExceededError, InvalidArgumentError, InvalidPresentationError,
                       NotProvenError, SolverError, VerificationError)
 from ..homomorphism import Homomorphism, Isomorphism, VerificationRecord
@@ -79,7 +79,7 @@ DEFAULT_SECONDS = 3.0
 #: Up to this order the isomorphism's words are shortest words (a Cayley-graph search).
 SHORTEST_WORDS_ORDER = 2520
 #: Coset enumeration may use this many times ``max_order`` rows before giving up.
-COSET_FACTOR = 8
+COSET_FACTOR = 64
 
 
 @dataclass(frozen=True)
@@ -170,6 +170,9 @@ def _recognize(P: Presentation, deadline: float | None, max_order: int):
     if 0 in ab:
         return None                     # H1 infinite: the group is infinite
     Q, simp = simplify(P, max_seconds=_left(deadline))
+    if Q.n_generators == 0:             # trivial by Tietze moves: explicit proofs, no solver
+        return FiniteRecognition("1", trivial_group().presentation, simp, ab, 1, {1: 1}, 1, 1,
+                                 "simplification", simp.verify(), _no_solver)
     reg = _regular_representation(Q, deadline, max_order)
     if reg is None:
         return None
@@ -223,6 +226,11 @@ def _recognize(P: Presentation, deadline: float | None, max_order: int):
     return None
 
 
+def _no_solver(R: Presentation) -> None:
+    """Return no solver: the decider of an isomorphism whose explicit proofs need none."""
+    return None
+
+
 # -- the regular representation ------------------------------------------------------------------
 def _regular_representation(Q: Presentation, deadline: float | None, max_order: int):
     """Return ``(generator permutations, element words, complete solver, method)`` or None.
@@ -234,16 +242,16 @@ def _regular_representation(Q: Presentation, deadline: float | None, max_order: 
         return [], [Word()], FreeSolver(Q), "no generators"
     left = _left(deadline)
     try:
-        table = enumerate_cosets(Q, (), max_cosets=max(COSET_FACTOR * max_order, 1000),
+        table = enumerate_cosets(Q, (), max_cosets=COSET_FACTOR * max_order,
                                  max_seconds=DEFAULT_SECONDS / 2 if left is None else left / 2)
     except BudgetExceededError:
         table = None
     if table is not None:
         if table.index > max_order:
             return None
-        solver = _RegularSolver(Q, table)
+        solver = FiniteSolver(table)
         return list(table.permutations()), list(table.transversal()), solver, \
-            "coset enumeration"
+            "coset-enumeration"
     left = _left(deadline)
     rws = knuth_bendix(Q, max_seconds=DEFAULT_SECONDS if left is None else left)
     if not rws.confluent:
@@ -263,39 +271,6 @@ def _regular_representation(Q: Presentation, deadline: float | None, max_order: 
     gens = [tuple(index[kb_solver.normal_form(w * Word([j]))] for w in words)
             for j in range(1, Q.n_generators + 1)]
     return gens, words, kb_solver, "knuth-bendix"
-
-
-class _RegularSolver(Solver):
-    """The word problem of a finite group decided by its regular representation.
-
-    A complete coset table of the trivial subgroup, from the enumeration (whose record
-    bounds the index from above) and re-checked on construction (the bound from below):
-    its rows are the elements, and a word's normal form is the shortlex-least word of
-    its row (:meth:`~fpgroups.cosets.CosetTable.transversal`). Private stand-in for the
-    cosets package's finite solver.
-    """
-
-    canonical = True
-    complete = True
-    method = "coset enumeration"
-
-    def __init__(self, presentation: Presentation, table: CosetTable):
-        super().__init__(presentation)
-        if table.presentation != presentation or table.subgroup or \
-                not table.certificate.strategy:
-            raise SolverError("the regular representation needs an enumerated coset table "
-                              "of the trivial subgroup of this presentation")
-        table.verify()
-        self.table = table
-        self._words = table.transversal()
-
-    @property
-    def certificate(self):
-        """The coset table's certificate (its index is the order)."""
-        return self.table.certificate
-
-    def _reduce(self, word: Word) -> Word:
-        return self._words[self.table.coset_of(word)]
 
 
 class _Regular:
@@ -587,8 +562,8 @@ def _standard_solver(S: Presentation, seconds: float | None) -> Solver | None:
     seconds = DEFAULT_SECONDS if seconds is None else seconds
     solver: Solver | None = None
     try:
-        solver = _RegularSolver(S, enumerate_cosets(S, (), max_cosets=COSET_FACTOR * MAX_ORDER,
-                                                    max_seconds=seconds / 2))
+        solver = FiniteSolver(enumerate_cosets(S, (), max_cosets=COSET_FACTOR * MAX_ORDER,
+                                               max_seconds=seconds / 2))
     except BudgetExceededError:
         rws = knuth_bendix(S, max_seconds=seconds / 2)
         try:

@@ -67,7 +67,7 @@ def test_verified_through_the_front_door_too(name):
 def test_fibonacci_f27_is_z29():
     P = fg.Presentation.parse(F27)
     r = recognize_finite(P, max_seconds=60)
-    assert r is not None and r.name == "Z/29" and r.method == "coset enumeration"
+    assert r is not None and r.name == "Z/29" and r.method == "coset-enumeration"
     assert r.iso.verify(solver=r.solver).proven
     assert r.element_orders == {1: 1, 29: 28}
 
