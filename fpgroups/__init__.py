@@ -45,7 +45,8 @@ from .rewriting import (KnuthBendix, OrderingRace, RewritingSolver, RewritingSys
                         knuth_bendix, search_orderings)
 from .dehn import DehnSearch, DehnSolver, check_dehn, small_cancellation
 # 4: coset enumeration (Todd-Coxeter), orders, the finite solver (issue 16, parts 1-2)
-from .cosets import CosetCertificate, CosetEnumeration, CosetTable, enumerate_cosets
+from .cosets import (CosetCertificate, CosetEnumeration, CosetTable, FiniteSolver,
+                     enumerate_cosets, order)
 from .errors import EnumerationBudgetError
 # 4: subgroups of finite index (issue 16 parts 3-4: low-index search, Reidemeister-Schreier)
 from .errors import InvalidPermutationActionError
@@ -101,7 +102,7 @@ __all__ = [
     "InvalidPermutationError", "FiniteRecognition", "recognize_finite",
     # coset enumeration, orders, the finite solver (issue 16, parts 1-2)
     "CosetEnumeration", "CosetTable", "CosetCertificate", "enumerate_cosets",
-    "EnumerationBudgetError",
+    "EnumerationBudgetError", "FiniteSolver", "order",
     # subgroups of finite index (issue 16 parts 3-4: low-index search, Reidemeister-Schreier)
     "InvalidPermutationActionError", "LowIndexSearch", "Subgroup", "SubgroupPresentation",
     "count_subgroups", "low_index_subgroups", "subgroup_presentation",

@@ -15,7 +15,10 @@
     is traced through all cyclic conjugates of the relators that start with its letter
     (``scan and deduce``): fewer cosets, more scanning.
 ``'auto'``
-    HLT (the faster in time on the groups of the benchmarks).
+    HLT while it has defined at most :data:`AUTO_SWITCH` cosets (small enumerations, where
+    it is the fastest), then Felsch on the same table after a lookahead pass (HLT's
+    definitions grow the table 10 to 30 times past the index on M12 and F(2,7): Felsch
+    finishes them 3 to 5 times sooner).
 
 Coincidences are processed by Holt's union–find routine (the queue is kept between runs, so
 a budget can stop it); dead rows are compacted away when the table is full and at the end.
@@ -46,19 +49,26 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from .._runner import Runner
+from .._runner import OutOfBudget, Runner
 from ..errors import EnumerationBudgetError, InvalidArgumentError, VerificationError
 from ..presentation import Presentation, WordInput
 from ..words import Word
-from .table import CHECKS, CosetCertificate, CosetTable, column_of, verify_table
+from .table import CHECKS, ENUMERATED, CosetCertificate, CosetTable, column_of, verify_table
 
-__all__ = ["CosetEnumeration", "enumerate_cosets", "MAX_COSETS", "STRATEGIES"]
+__all__ = ["CosetEnumeration", "enumerate_cosets", "MAX_COSETS", "MAX_ENTRIES", "STRATEGIES"]
 
 #: Default bound on the table's rows (live and dead before compaction): 4 * 10^6 rows of
 #: two generators take about 0.7 GB while building.
 MAX_COSETS = 4_000_000
 
+#: Default bound on the table's entries (rows times 2 * generators): with more generators
+#: the default row bound shrinks to keep the table within about 1.5 GB.
+MAX_ENTRIES = 16_000_000
+
 STRATEGIES = ("auto", "hlt", "felsch")
+
+#: Cosets HLT may define under ``strategy='auto'`` before the run goes on with Felsch.
+AUTO_SWITCH = 20_000
 
 #: Most deductions kept waiting in Felsch's stack; beyond it they are dropped and a full
 #: scan of the table before the end finds what they would have (ACE's ``dsiz``).
@@ -78,8 +88,9 @@ class CosetEnumeration(Runner):
     subgroup : sequence of words
         Generators of H (text, letters or Words in the presentation's generators).
     strategy : {'auto', 'hlt', 'felsch'}
-    max_cosets : int
-        Most rows of the table (the runner's own bound, ``stopped_by='max_cosets'``).
+    max_cosets : int, optional
+        Most rows of the table (the runner's own bound, ``stopped_by='max_cosets'``);
+        default :data:`MAX_COSETS`, and at most :data:`MAX_ENTRIES` entries.
 
     Attributes
     ----------
@@ -105,7 +116,7 @@ class CosetEnumeration(Runner):
     """
 
     def __init__(self, presentation: Presentation, subgroup: Sequence[WordInput] = (), *,
-                 strategy: str = "auto", max_cosets: int = MAX_COSETS):
+                 strategy: str = "auto", max_cosets: int | None = None):
         super().__init__()
         if not isinstance(presentation, Presentation):
             raise InvalidArgumentError("presentation must be an fpgroups.Presentation, got "
@@ -113,6 +124,9 @@ class CosetEnumeration(Runner):
         if strategy not in STRATEGIES:
             raise InvalidArgumentError(f"strategy must be one of {', '.join(STRATEGIES)}, got "
                                        f"{strategy!r}")
+        if max_cosets is None:
+            ncols = max(1, 2 * presentation.n_generators)
+            max_cosets = max(1, min(MAX_COSETS, MAX_ENTRIES // ncols))
         if isinstance(max_cosets, bool) or not isinstance(max_cosets, int) or max_cosets < 1:
             raise InvalidArgumentError(f"max_cosets must be a positive integer, got "
                                        f"{max_cosets!r}")
@@ -126,6 +140,7 @@ class CosetEnumeration(Runner):
         self.presentation = presentation
         self.subgroup = words
         self.strategy = "hlt" if strategy == "auto" else strategy
+        self._auto = strategy == "auto"
         self.max_cosets = max_cosets
         ncols = 2 * presentation.n_generators
         self._ncols = ncols
@@ -136,8 +151,8 @@ class CosetEnumeration(Runner):
             if core:
                 rels.append(tuple(column_of(x) for x in core))
         rels.sort(key=len)
-        self._rels = rels
         self._subs = [tuple(column_of(x) for x in w) for w in words if w]
+        self._cols: list[list[int]] = [[] for _ in range(ncols)]
         rot: list[list[tuple[int, ...]]] = [[] for _ in range(ncols)]
         seen: set[tuple[int, ...]] = set()
         for r in rels:
@@ -148,9 +163,13 @@ class CosetEnumeration(Runner):
                     if t not in seen:
                         seen.add(t)
                         rot[t[0]].append(t)
-        self._rot = rot
+        self._rot = [[self._trace(t) for t in ts] for ts in rot]
+        self._rels = [self._trace(r) for r in rels]
+        # cosets per step: about 20,000 letters traced, so the clock is read often enough
+        # to keep a budget within a few milliseconds whatever the relators' length
+        self._batch = max(1, min(256, 20_000 // max(1, sum(map(len, rels)))))
+        self._subs = [self._trace(w) for w in self._subs]
         self._cap = 0
-        self._cols: list[list[int]] = [[] for _ in range(ncols)]
         self._p: list[int] = []
         self._n = 0                 # rows in use (live and dead)
         self._queue: list[int] = []  # coincidence queue (dead cosets to process)
@@ -161,6 +180,9 @@ class CosetEnumeration(Runner):
         self._phase = "start"       # start -> main -> close -> done
         self._full = False
         self._table: CosetTable | None = None
+        self._la: int | None = None     # position of a lookahead pass under way
+        self._la_then = ""
+        self._la_before = 0
         self.defined = 0
         self.coincidences = 0
         self.max_active = 0
@@ -184,8 +206,11 @@ class CosetEnumeration(Runner):
     def _step(self) -> None:
         if self._qpos < len(self._queue):
             self._process_queue()
+        if self._la is not None:
+            self._lookahead(self._la_then)      # a pass a budget stopped: finish it first
+            return
         units = self._steps_left()
-        units = 256 if units is None else max(1, min(256, units))
+        units = self._batch if units is None else max(1, min(self._batch, units))
         try:
             if self._phase == "start":
                 for w in self._subs:
@@ -260,15 +285,19 @@ class CosetEnumeration(Runner):
             self._dropped = True
 
     # -- scanning --------------------------------------------------------------------
-    def _scan_fill(self, c: int, r: tuple[int, ...]) -> None:
-        """Trace r at c forwards and backwards, defining cosets until it closes (HLT)."""
+    def _trace(self, r: tuple[int, ...]) -> tuple:
+        """Return ``(r, forward columns, backward columns)``: the lists a scan indexes."""
         cols = self._cols
-        inv = self._inv
+        return (r, [cols[x] for x in r], [cols[x ^ 1] for x in r])
+
+    def _scan_fill(self, c: int, tr: tuple) -> None:
+        """Trace a relator at c forwards and backwards, defining cosets until it closes (HLT)."""
+        r, fwd, bwd = tr
         f = b = c
         i, j = 0, len(r) - 1
         while True:
             while i <= j:
-                t = cols[r[i]][f]
+                t = fwd[i][f]
                 if t < 0:
                     break
                 f = t
@@ -278,7 +307,7 @@ class CosetEnumeration(Runner):
                     self._coincidence(f, b)
                 return
             while j >= i:
-                t = cols[inv[r[j]]][b]
+                t = bwd[j][b]
                 if t < 0:
                     break
                 b = t
@@ -287,33 +316,33 @@ class CosetEnumeration(Runner):
                 self._coincidence(f, b)
                 return
             if i == j:
-                x = r[i]
-                cols[x][f] = b
-                cols[inv[x]][b] = f
+                fwd[i][f] = b
+                bwd[i][b] = f
                 if self.strategy == "felsch":
-                    self._push(f, x)
+                    self._push(f, r[i])
                 return
             f = self._define(f, r[i])
             i += 1
 
-    def _scan_deduce(self, c: int, r: tuple[int, ...]) -> None:
-        """Trace r at c without defining: a one-letter gap is a deduction, a clash a coincidence."""
-        cols = self._cols
-        inv = self._inv
-        f = b = c
-        i, j = 0, len(r) - 1
-        while i <= j:
-            t = cols[r[i]][f]
+    def _scan_deduce(self, c: int, tr: tuple) -> None:
+        """Trace a relator at c, defining nothing: a one-letter gap is a deduction."""
+        r, fwd, bwd = tr
+        f = c
+        i = 0
+        for col in fwd:
+            t = col[f]
             if t < 0:
                 break
             f = t
             i += 1
         else:
-            if f != b:
-                self._coincidence(f, b)
+            if f != c:
+                self._coincidence(f, c)
             return
+        b = c
+        j = len(r) - 1
         while j >= i:
-            t = cols[inv[r[j]]][b]
+            t = bwd[j][b]
             if t < 0:
                 break
             b = t
@@ -322,10 +351,9 @@ class CosetEnumeration(Runner):
             self._coincidence(f, b)
             return
         if i == j:
-            x = r[i]
-            cols[x][f] = b
-            cols[inv[x]][b] = f
-            self._push(f, x)
+            fwd[i][f] = b
+            bwd[i][b] = f
+            self._push(f, r[i])
 
     # -- coincidences (Holt, Handbook of CGT, §5.1.3) -----------------------------------
     def _rep(self, c: int) -> int:
@@ -392,6 +420,9 @@ class CosetEnumeration(Runner):
         scan = self._scan_fill
         ncols = self._ncols
         done = 0
+        if self._auto and self.defined > AUTO_SWITCH:
+            self._lookahead("switch")
+            return
         while done < units:
             c = self._c
             if c >= self._n:
@@ -408,40 +439,63 @@ class CosetEnumeration(Runner):
                             self._define(c, x)
             self._c = c + 1
             done += 1
-        self.steps += done
+            self.steps += 1
 
     def _on_full(self) -> None:
         """Make room in a full table: trace every relator everywhere, then compact."""
-        before = self.active
-        self._lookahead()
-        self._compact()
-        if self.active >= before and self._n >= self.max_cosets:
-            self._full = True
+        self._lookahead("full")
 
-    def _lookahead(self) -> None:
-        """Trace every relator at every live coset without defining (deductions only)."""
+    def _lookahead(self, then: str) -> None:
+        """Trace every relator at every live coset without defining, then act on ``then``.
+
+        Resumable: a budget that stops the pass keeps its position (``_la``), and the next
+        step goes on from there before doing ``then`` ('switch' to Felsch, make room in a
+        'full' table, or rescan after a failed 'close').
+        """
+        if self._la is None:
+            self._la = 0
+            self._la_then = then
+            self._la_before = self.active
         p = self._p
         rels = self._rels
         scan = self._scan_deduce
         strategy, self.strategy = self.strategy, "lookahead"   # no deduction stack here
         try:
-            for c in range(self._n):
-                if c & 255 == 255:
-                    self.steps += 256
+            batch = self._batch
+            c = self._la
+            while c < self._n:
+                if c % batch == 0:
+                    self._la = c
+                    self.steps += batch
                     self._check_budget()
-                if p[c] != c:
-                    continue
-                for r in rels:
-                    scan(c, r)
-                    if p[c] != c:
-                        break
-            for w in self._subs:
-                if p[0] == 0:
+                if p[c] == c:
+                    for r in rels:
+                        scan(c, r)
+                        if p[c] != c:
+                            break
+                c += 1
+            if p[0] == 0:
+                for w in self._subs:
                     scan(0, w)
         finally:
             self.strategy = strategy
-        self._deductions.clear()
-        self._dropped = False
+        self._la = None
+        then = self._la_then
+        if then != "switch":
+            self._deductions.clear()
+            self._dropped = False
+        if self._qpos < len(self._queue):
+            self._process_queue()
+        self._compact()
+        if then == "switch":
+            self.strategy = "felsch"
+            self._c = 0
+        elif then == "full":
+            if self.active >= self._la_before and self._n >= self.max_cosets:
+                self._full = True
+        else:
+            self._c = 0
+            self._phase = "main"
 
     def _compact(self) -> None:
         """Renumber the live cosets 0..active-1 in order, dropping the dead rows."""
@@ -479,7 +533,7 @@ class CosetEnumeration(Runner):
             c, x = hole
             self._define(c, x)
             done += 1
-        self.steps += done
+            self.steps += 1
         self._process_deductions()
 
     def _first_hole(self) -> tuple[int, int] | None:
@@ -499,31 +553,44 @@ class CosetEnumeration(Runner):
         return None
 
     def _process_deductions(self) -> None:
+        while True:
+            self._drain_deductions()
+            if not (self._subs and self._p[0] == 0):
+                return
+            for w in self._subs:     # the subgroup's generators at coset 0, again
+                self._scan_deduce(0, w)
+            if not self._deductions:
+                return
+
+    def _drain_deductions(self) -> None:
         stack = self._deductions
         p = self._p
         cols = self._cols
         inv = self._inv
         rot = self._rot
         scan = self._scan_deduce
+        count = 0
         while stack:
+            count += 1
+            if count & 31 == 0:
+                self._check_budget()    # the stack is kept: the next run goes on with it
             c, x = stack.pop()
             if p[c] != c:
                 continue
-            for r in rot[x]:
-                scan(c, r)
-                if p[c] != c:
-                    break
-            d = cols[x][c]
-            if d >= 0 and p[d] == d:
-                for r in rot[inv[x]]:
-                    scan(d, r)
-                    if p[d] != d:
+            try:
+                for r in rot[x]:
+                    scan(c, r)
+                    if p[c] != c:
                         break
-        if self._subs and p[0] == 0:
-            for w in self._subs:
-                scan(0, w)
-            if stack:
-                self._process_deductions()
+                d = cols[x][c]
+                if d >= 0 and p[d] == d:
+                    for r in rot[inv[x]]:
+                        scan(d, r)
+                        if p[d] != d:
+                            break
+            except OutOfBudget:
+                stack.append((c, x))    # stopped inside a coincidence: trace it again later
+                raise
 
     # -- the end ---------------------------------------------------------------------
     def _close(self) -> None:
@@ -543,19 +610,17 @@ class CosetEnumeration(Runner):
         except VerificationError as err:
             if err.check not in ("relator", "subgroup"):
                 raise
-            self._lookahead()       # a relator fails somewhere: trace them all
-            self._compact()
-            self._c = 0
-            self._phase = "main"
+            self._lookahead("close")    # a relator fails somewhere: trace them all
             return
         cert = CosetCertificate(n, CHECKS, self.strategy, self.defined, self.max_active,
                                 self.defined - n)
-        self._table = CosetTable(self.presentation, self.subgroup, table, certificate=cert)
+        self._table = CosetTable(self.presentation, self.subgroup, table, certificate=cert,
+                                 provenance=ENUMERATED)
         self._phase = "done"
 
 
 def enumerate_cosets(P: Presentation, subgroup: Sequence[WordInput] = (), *,
-                     strategy: str = "auto", max_cosets: int = MAX_COSETS,
+                     strategy: str = "auto", max_cosets: int | None = None,
                      max_seconds: float | None = None, progress=None) -> CosetTable:
     """Enumerate the cosets of ``<subgroup>`` in P; return the verified, complete table.
 
@@ -566,8 +631,9 @@ def enumerate_cosets(P: Presentation, subgroup: Sequence[WordInput] = (), *,
         Generators of H (text like ``"a b"``, letter lists or Words); empty: H = 1, and the
         table is the regular representation.
     strategy : {'auto', 'hlt', 'felsch'}
-    max_cosets : int
-        Most rows of the table (default :data:`MAX_COSETS`).
+    max_cosets : int, optional
+        Most rows of the table (default :data:`MAX_COSETS`, and at most :data:`MAX_ENTRIES`
+        entries).
     max_seconds : float, optional
         Wall-clock budget (None: no bound but ``max_cosets``).
     progress : callable, optional
@@ -600,7 +666,7 @@ def enumerate_cosets(P: Presentation, subgroup: Sequence[WordInput] = (), *,
     E.run_until(None, max_seconds, progress)
     if not E.finished:
         budget = (f"max_seconds={max_seconds}" if E.stopped_by == "time"
-                  else f"max_cosets={max_cosets}")
+                  else f"max_cosets={E.max_cosets}")
         raise EnumerationBudgetError(
             f"coset enumeration stopped by {budget} with {E.active} cosets alive and no "
             "index (an unfinished table bounds nothing)", E, budget)

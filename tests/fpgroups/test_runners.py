@@ -17,6 +17,7 @@ from fpgroups import examples
 from fpgroups._runner import STOP_REASONS, Runner
 from fpgroups.dehn._diagram_search import DehnSearch
 from fpgroups.errors import BudgetExceededError, FPGroupsError
+from fpgroups.cosets import CosetEnumeration
 from fpgroups.recognition import RecognitionSearch
 from fpgroups.rewriting.completion import KnuthBendix
 from fpgroups.rewriting.ordering_search import OrderingRace, candidate_orderings, search_orderings
@@ -55,6 +56,15 @@ def _low_index_outcome(search):
     return search.finished, sorted((H.index, H.permutations) for H in search.subgroups)
 
 
+def _cosets_outcome(E):
+    T = E.result() if E.finished else None
+    return None if T is None else (T.index, T.table.tobytes())
+
+
+_PSL27 = fg.Presentation.parse("<a, b | a^2, b^3, (a b)^7, [a, b]^4>")
+_TRIANGLE_333 = fg.Presentation.parse("<a, b | a^3, b^3, (a b)^3>")   # infinite
+
+
 # name: (make on an input it finishes on, outcome, make on a hard input)
 RUNNERS = {
     "knuth-bendix": (lambda: KnuthBendix(_P("BS12"), "recursive"), _kb_outcome,
@@ -67,8 +77,10 @@ RUNNERS = {
                     lambda: RecognitionSearch(_P("P4"), depth=6, beam=50, max_nodes=10**6)),
     "low-index": (lambda: LowIndexSearch(_P("surface2"), 3), _low_index_outcome,
                   lambda: LowIndexSearch(_P("F3"), 12)),
+    "coset-enumeration": (lambda: CosetEnumeration(_PSL27), _cosets_outcome,
+                          lambda: CosetEnumeration(_TRIANGLE_333)),
 }
-OWN_BOUNDS = {"max_rules", "max_candidates"}
+OWN_BOUNDS = {"max_rules", "max_candidates", "max_cosets"}
 
 
 @pytest.fixture(params=sorted(RUNNERS))
