@@ -10,6 +10,11 @@ arc label``. How identity is decided depends on what the solver proves:
   presentation): words are bucketed by their abelianization image (an exact integer
   invariant) and compared with ``solver.equal`` inside a bucket; distinct ids are
   proven distinct elements.
+- ``'keyed'`` (a solver with ``class_key(word)`` and ``extend_key(key, word)``, such as
+  :class:`topo.coordination.keys.BraidKeySolver`): classes are dictionary entries of
+  their canonical keys, and ``class * label`` extends the class's key by the label's
+  letters (no word is reduced); the stored word of a class is the first word met for it
+  (a representative, not a normal form). Distinct keys are proven distinct classes.
 - ``'unproven'`` (incomplete solver): as 'bucketed', but ``equal`` may answer None
   ("not shown"); two ids are then *not proven* distinct, and :meth:`proven_distinct`
   says so for that pair. Never silently merged, never silently claimed distinct.
@@ -77,7 +82,10 @@ class ClassTable:
 
     def __init__(self, solver: Solver):
         self.solver = solver
-        if solver.canonical and solver.complete is True:
+        if callable(getattr(solver, "class_key", None)) and \
+                callable(getattr(solver, "extend_key", None)):
+            self.mode = "keyed"
+        elif solver.canonical and solver.complete is True:
             self.mode = "canonical"
         elif solver.complete is True:
             self.mode = "bucketed"
@@ -89,8 +97,10 @@ class ClassTable:
         self._buckets: dict[tuple, list[int]] = {}
         self._unproven: set[tuple[int, int]] = set()
         self._product: dict[int, int] = {}
-        self._key = None if self.mode == "canonical" else abelian_key_matrix(
+        self._key = None if self.mode in ("canonical", "keyed") else abelian_key_matrix(
             solver.presentation)
+        self.keys: list = []                     # 'keyed' mode: the key of each class
+        self._by_key: dict = {}
         self.intern(Word())
 
     def __len__(self) -> int:
@@ -98,6 +108,8 @@ class ClassTable:
 
     def intern(self, word: Word) -> int:
         """Return the id of the element of ``word`` (a new id if no known element equals it)."""
+        if self.mode == "keyed":
+            return self._intern_key(self.solver.class_key(word), word)  # type: ignore
         nf = self.solver.normal_form(word)
         known = self._by_nf.get(nf)
         if known is not None:
@@ -120,6 +132,17 @@ class ClassTable:
         new_id = len(self.normal_forms)
         self.normal_forms.append(nf)
         self._by_nf[nf] = new_id
+        return new_id
+
+    def _intern_key(self, key, word: Word) -> int:
+        """Return the id of the class of ``key`` ('keyed' mode), ``word`` representing it."""
+        known = self._by_key.get(key)
+        if known is not None:
+            return known
+        new_id = len(self.normal_forms)
+        self.normal_forms.append(word)
+        self.keys.append(key)
+        self._by_key[key] = new_id
         return new_id
 
     def proven_distinct(self, i: int, j: int) -> bool | None:
@@ -150,7 +173,12 @@ class ClassTable:
                     check()
                 fresh += 1
                 cls, lab = divmod(key, 1 << 32)
-                c = memo[key] = self.intern(self.normal_forms[cls] * label_words[lab])
+                if self.mode == "keyed":
+                    c = memo[key] = self._intern_key(
+                        self.solver.extend_key(self.keys[cls], label_words[lab]),  # type: ignore
+                        self.normal_forms[cls] * label_words[lab])
+                else:
+                    c = memo[key] = self.intern(self.normal_forms[cls] * label_words[lab])
             out[j] = c
         return out[inv.reshape(-1)]
 
@@ -158,6 +186,9 @@ class ClassTable:
         """Return the deterministic tie-break key between equal-cost classes.
 
         It is the shortlex order of the normal form (shorter first, then lexicographic
-        on the letters as signed integers).
+        on the letters as signed integers); in 'keyed' mode the order of the keys
+        (canonical, so it does not depend on the search).
         """
+        if self.mode == "keyed":
+            return (0, self.keys[c])
         return self.normal_forms[c].shortlex_key()

@@ -6,7 +6,11 @@
   4 classes.
 - :func:`robots3`: Figure 6: three point robots on a 7x7 4-connected grid (joint
   degree up to 124), trading places, 5 classes; the group is Z x F2, decided by the
-  front door's confluent rewriting system through its tracked isomorphism.
+  front door's confluent rewriting system through its tracked isomorphism (or, with
+  ``keys='braid'``, by the motions' braids).
+- :func:`robots4`, :func:`robots5`: four robots trading places on a 7x7 grid, five on a
+  6x6 grid, 5 classes each, keyed by braids
+  (:class:`topo.coordination.keys.BraidKeySolver`: no Knuth-Bendix).
 
 Examples
 --------
@@ -28,17 +32,19 @@ import numpy as np
 import fpgroups as fg
 from topo import CoordinationSpace, PlanarSpace, TorusSpace
 from topo import knot_catalogue as kc
+from topo.coordination.keys import BraidKeySolver
 from topo.knots import LinkComplement
 
 from .errors import InvalidQueryError
 from .grids import grid_graph
 from .joint import joint_grid_graph
+from .kernel import DEFAULT_MAX_STATES
 from .search import homotopy_classes
 
 if TYPE_CHECKING:
     from topo.space import Space
 
-__all__ = ["Scenario", "planar", "tori", "robots3", "trefoil", "hopf", "torus_knot_genus2",
+__all__ = ["Scenario", "planar", "tori", "robots3", "robots4", "robots5", "trefoil", "hopf", "torus_knot_genus2",
            "SCENARIOS", "get", "ROBOTS3_PAPER_WORDS"]
 
 
@@ -56,6 +62,8 @@ class Scenario:
     k : int
     solver : fpgroups.Solver or None
         None means the front door's choice for ``space.presentation``.
+    options : dict
+        Default options of :meth:`run` (e.g. ``max_states`` for a large joint graph).
     """
 
     name: str
@@ -66,10 +74,13 @@ class Scenario:
     goal: np.ndarray
     k: int
     solver: fg.Solver | None = field(default=None, repr=False)
+    options: dict = field(default_factory=dict, repr=False)
 
     def run(self, k: int | None = None, **options):
         """Return the scenario's optimal paths in distinct classes (see homotopy_classes)."""
         options.setdefault("solver", self.solver)
+        for key, value in self.options.items():
+            options.setdefault(key, value)
         return homotopy_classes(self.graph, self.start, self.goal, self.space,
                                 k=self.k if k is None else k, **options)
 
@@ -126,20 +137,69 @@ ROBOTS3_ROW_START = np.array([[1.0, 3.0], [3.0, 3.0], [5.0, 3.0]])
 ROBOTS3_ROW_GOAL = np.array([[5.0, 3.0], [3.0, 3.0], [1.0, 3.0]])
 
 
-def robots3(start=None, goal=None) -> Scenario:
+def robots3(start=None, goal=None, keys: str = "standard-form") -> Scenario:
     """Figure 6: three robots on a 7x7 grid trading places (5 classes).
 
     With the default start and goal the five classes are the paper's
     (:data:`ROBOTS3_PAPER_WORDS`, as group elements), cheapest first: the empty word and
     u23 u13+^-1 u23^-1 (cost 8), u23 and u13-^-1 u12^-1 (12), u23 u13+^-1 (14). The paper
     lists them in another order (the empty word last); its figure gives no coordinates.
+
+    ``keys='standard-form'`` (default) keys classes by the front door's solver (a
+    confluent rewriting system through a verified isomorphism); ``keys='braid'`` by the
+    braids of the words (:class:`~topo.coordination.keys.BraidKeySolver`): the same
+    classes at the same costs (equal-cost classes may come in another order: the
+    tie-break is each key's own canonical order).
     """
-    space = CoordinationSpace(3)
-    graph = joint_grid_graph(grid_graph((7, 7), connectivity=4), 3)
-    start = ROBOTS3_START if start is None else np.asarray(start, dtype=float)
-    goal = ROBOTS3_GOAL if goal is None else np.asarray(goal, dtype=float)
-    return Scenario("robots3", "Figure 6: 3 robots on a 7x7 grid, joint degree 124",
-                    space, graph, start, goal, 5)
+    return _robots("robots3", "Figure 6: 3 robots on a 7x7 grid, joint degree 124", 3, 7,
+                   ROBOTS3_START if start is None else start,
+                   ROBOTS3_GOAL if goal is None else goal, keys)
+
+
+#: start and goal of :func:`robots4`: robots 1 and 2, and robots 3 and 4, trade places
+#: across a 2x2 square of the 7x7 grid (4 classes of cost 12 and one of 14)
+ROBOTS4_START = np.array([[2.0, 2.0], [4.0, 2.0], [4.0, 4.0], [2.0, 4.0]])
+ROBOTS4_GOAL = np.array([[4.0, 2.0], [2.0, 2.0], [2.0, 4.0], [4.0, 4.0]])
+
+#: start and goal of :func:`robots5` on the 6x6 grid: robots 1 and 2, and robots 3 and
+#: 4, trade places across a square; robot 5 ends where it started
+ROBOTS5_START = np.array([[1.0, 1.0], [3.0, 1.0], [3.0, 3.0], [1.0, 3.0], [4.0, 4.0]])
+ROBOTS5_GOAL = np.array([[3.0, 1.0], [1.0, 1.0], [1.0, 3.0], [3.0, 3.0], [4.0, 4.0]])
+
+
+def robots4(start=None, goal=None, keys: str = "braid") -> Scenario:
+    """Four robots on a 7x7 grid trading places, 5 classes keyed by their braids.
+
+    The joint graph has 49^4 ids and joint degree up to 624. ``keys`` as in
+    :func:`robots3` (``'standard-form'`` asks the front door for P_4's presentation).
+    """
+    return _robots("robots4", "4 robots on a 7x7 grid trading places, joint degree 624",
+                   4, 7, ROBOTS4_START if start is None else start,
+                   ROBOTS4_GOAL if goal is None else goal, keys)
+
+
+def robots5(start=None, goal=None, keys: str = "braid") -> Scenario:
+    """Five robots on a 6x6 grid trading places, 5 classes keyed by their braids.
+
+    The joint graph has 36^5 (about 6 x 10^7) ids and joint degree up to 3,124; the
+    search keeps arrays over every id (about 1.1 GB), so the scenario raises
+    ``max_states`` to the id count.
+    """
+    return _robots("robots5", "5 robots on a 6x6 grid trading places, joint degree 3124",
+                   5, 6, ROBOTS5_START if start is None else start,
+                   ROBOTS5_GOAL if goal is None else goal, keys)
+
+
+def _robots(name, description, n, side, start, goal, keys) -> Scenario:
+    if keys not in ("braid", "standard-form"):
+        raise InvalidQueryError(f"keys must be 'braid' or 'standard-form', got {keys!r}",
+                                keys)
+    space = CoordinationSpace(n)
+    graph = joint_grid_graph(grid_graph((side, side), connectivity=4), n)
+    solver = BraidKeySolver(space) if keys == "braid" else None
+    options = {"max_states": max(DEFAULT_MAX_STATES, graph.n_vertices)}
+    return Scenario(name, description, space, graph, np.asarray(start, dtype=float),
+                    np.asarray(goal, dtype=float), 5, solver, options)
 
 
 def _knot_scenario(name, description, polygons, radius, resolution, k, lo=-4.5, hi=4.5,
@@ -179,7 +239,7 @@ def torus_knot_genus2(resolution: int = 40) -> Scenario:
 
 
 SCENARIOS = {"planar": planar, "planar-loops": lambda: planar(loops=True), "tori": tori,
-             "robots3": robots3, "trefoil": trefoil, "hopf": hopf,
+             "robots3": robots3, "robots4": robots4, "robots5": robots5, "trefoil": trefoil, "hopf": hopf,
              "torus-knot": torus_knot_genus2}
 
 
@@ -187,7 +247,7 @@ def get(name: str) -> Scenario:
     """Return a scenario by name.
 
     The name is a key of :data:`SCENARIOS`: ``planar``, ``planar-loops``, ``tori``,
-    ``robots3``, ``trefoil``, ``hopf``, ``torus-knot``.
+    ``robots3``, ``robots4``, ``robots5``, ``trefoil``, ``hopf``, ``torus-knot``.
 
     Raises
     ------
