@@ -14,7 +14,8 @@ arc label``. How identity is decided depends on what the solver proves:
   :class:`topo.coordination.keys.BraidKeySolver`): classes are dictionary entries of
   their canonical keys, and ``class * label`` extends the class's key by the label's
   letters (no word is reduced); the stored word of a class is the first word met for it
-  (a representative, not a normal form). Distinct keys are proven distinct classes.
+  (a representative, not a normal form). Distinct keys are proven distinct classes;
+  ties are broken by the solver's ``key_order(key)`` (or the keys themselves).
 - ``'unproven'`` (incomplete solver): as 'bucketed', but ``equal`` may answer None
   ("not shown"); two ids are then *not proven* distinct, and :meth:`proven_distinct`
   says so for that pair. Never silently merged, never silently claimed distinct.
@@ -190,5 +191,6 @@ class ClassTable:
         (canonical, so it does not depend on the search).
         """
         if self.mode == "keyed":
-            return (0, self.keys[c])
+            order = getattr(self.solver, "key_order", None)
+            return (0, order(self.keys[c]) if order is not None else self.keys[c])
         return self.normal_forms[c].shortlex_key()

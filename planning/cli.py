@@ -99,7 +99,8 @@ def _demo(args) -> int:
             bar.close()
     t2 = time.perf_counter()
     short = None
-    if args.shorten and sc.name != "robots3":
+    robots = sc.name.startswith("robots")
+    if args.shorten and not robots:
         short = [shorten(p, sc.space) for p in paths]
     if args.json:
         print(json.dumps({
@@ -115,8 +116,9 @@ def _demo(args) -> int:
             extra = f"  shortened {short[i].cost:.3f}" if short else ""
             print(f"  {i + 1}  cost {p.cost:.3f}  {p.format()}{extra}")
     if args.plot:
-        if sc.name == "robots3":
-            fig = plot.plot_robots(paths, grid=(7, 7))
+        if robots:
+            side = int(round(len(sc.graph.base.positions) ** 0.5))
+            fig = plot.plot_robots(paths, grid=(side, side))
         else:
             fig = plot.plot_paths(sc.space, paths, shortened=short, title=sc.description)
         try:

@@ -50,8 +50,8 @@ __all__ = ["LiftedSearch", "Budget", "DEFAULT_MAX_STATES"]
 #: default cap on the states (and page index and queue entries) of one search
 DEFAULT_MAX_STATES = 1 << 24
 
-_BITS = 8
-_MASK = (1 << _BITS) - 1
+_BITS = 8                      # least page size: 256 vertex slots
+_INDEX_BITS = 14               # page index entries per class: about 2^14 at most
 _MISSING = -(1 << 62)          # page_base of a page not allocated yet (any slot < 0)
 _ARC_CHUNK = 1 << 17           # arcs relaxed per chunk of the frontier
 
@@ -94,18 +94,24 @@ class Budget:
 class _StateTable:
     """dist / parent per (class, vertex), paged by class and vertex block.
 
-    ``page_base[c * n_pages + (v >> _BITS)]`` is the first slot of the page holding
+    ``page_base[c * n_pages + (v >> bits)]`` is the first slot of the page holding
     vertex ``v`` of class ``c`` (or a large negative number), so a slot is one gather
-    and one add: ``page_base[...] + (v & _MASK)``.
+    and one add: ``page_base[...] + (v & mask)``. Pages hold ``2^bits`` vertex slots:
+    256, or more for an id space over 2^22, so that a class needs at most about 2^14
+    page index entries (the index is dense in classes x vertex blocks: with pages of
+    256, each class of the 6 x 10^7-id graph of five robots took 236,000 entries).
     """
 
     def __init__(self, n_vertices: int, budget: Budget | None = None):
         self.budget = budget = budget or Budget()
-        self.n_pages = (n_vertices >> _BITS) + 1
+        self.bits = bits = max(_BITS, int(n_vertices).bit_length() - _INDEX_BITS)
+        self.mask = (1 << bits) - 1
+        self.n_pages = (n_vertices >> bits) + 1
         budget.check_states(self.n_pages, "page index entries")
-        self.max_pages = budget.max_states >> _BITS        # whole pages of states
+        self.max_pages = budget.max_states >> bits         # whole pages of states
         if not self.max_pages:
-            budget.check_states(1 << _BITS, "states (the table grows by pages of 256)")
+            budget.check_states(1 << bits, f"states (the table grows by pages of "
+                                           f"{1 << bits})")
         self.page_base = np.full(min(16, budget.max_states // self.n_pages) * self.n_pages,
                                  _MISSING, np.int64)
         self.used = 0
@@ -118,7 +124,7 @@ class _StateTable:
         self._alloc(min(64, self.max_pages))
 
     def _alloc(self, pages: int) -> None:
-        size, k = pages << _BITS, self.dist.shape[0]
+        size, k = pages << self.bits, self.dist.shape[0]
         for name, fill in (("dist", np.inf), ("pv", -1), ("pc", -1), ("done", False)):
             old = getattr(self, name)
             new = np.empty(size, old.dtype)
@@ -145,26 +151,27 @@ class _StateTable:
             return np.zeros(0, np.int64)
         self.reserve(int(c.max()) + 1 if n_classes is None else n_classes)
         key = c * self.n_pages
-        key += v >> _BITS
-        low = v & _MASK
+        key += v >> self.bits
+        low = v & self.mask
         s = self.page_base[key]
         s += low
         if s.min() < 0:
             keys = np.unique(key[s < 0])
             need = self.used + keys.shape[0]
-            if need > (self.dist.shape[0] >> _BITS):
-                self.budget.check_states(need << _BITS, "states")
-                self._alloc(min(max(need, 2 * (self.dist.shape[0] >> _BITS)), self.max_pages))
-            self.page_base[keys] = np.arange(self.used, need, dtype=np.int64) << _BITS
+            bits = self.bits
+            if need > (self.dist.shape[0] >> bits):
+                self.budget.check_states(need << bits, "states")
+                self._alloc(min(max(need, 2 * (self.dist.shape[0] >> bits)), self.max_pages))
+            self.page_base[keys] = np.arange(self.used, need, dtype=np.int64) << bits
             self.used = need
             s = self.page_base[key]
             s += low
         return s
 
     def slot(self, c: int, v: int) -> int:
-        key = c * self.n_pages + (v >> _BITS)
+        key = c * self.n_pages + (v >> self.bits)
         s = int(self.page_base[key]) if key < self.page_base.shape[0] else -1
-        return -1 if s < 0 else s + (v & _MASK)
+        return -1 if s < 0 else s + (v & self.mask)
 
 
 class LiftedSearch:
@@ -275,7 +282,7 @@ class LiftedSearch:
             limit = (b + 1) * delta if heap else np.inf
             if self.progress is not None:
                 self.progress({"bucket": b, "f": limit, "classes": len(self.classes),
-                               "states": int(T.used) << _BITS, "seconds":
+                               "states": int(T.used) << T.bits, "seconds":
                                time.perf_counter() - t0, **self.stats})
             yield from self._emit(at_goal, limit)
             if not settled[self.goal] and np.count_nonzero(seen) == np.count_nonzero(settled):

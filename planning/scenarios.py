@@ -156,15 +156,18 @@ def robots3(start=None, goal=None, keys: str = "standard-form") -> Scenario:
                    ROBOTS3_GOAL if goal is None else goal, keys)
 
 
-#: start and goal of :func:`robots4`: robots 1 and 2, and robots 3 and 4, trade places
-#: across a 2x2 square of the 7x7 grid (4 classes of cost 12 and one of 14)
-ROBOTS4_START = np.array([[2.0, 2.0], [4.0, 2.0], [4.0, 4.0], [2.0, 4.0]])
-ROBOTS4_GOAL = np.array([[4.0, 2.0], [2.0, 2.0], [2.0, 4.0], [4.0, 4.0]])
+#: start and goal of :func:`robots4`: robots 1 and 3 trade places along the middle row
+#: of the 7x7 grid past robot 2, robot 4 above it; robots 2 and 4 end where they started
+#: (5 classes of cost 12; two pairs trading across a square take 8x as long, 4 classes
+#: of cost 12 and one of 14)
+ROBOTS4_START = np.array([[1.0, 3.0], [3.0, 3.0], [5.0, 3.0], [3.0, 5.0]])
+ROBOTS4_GOAL = np.array([[5.0, 3.0], [3.0, 3.0], [1.0, 3.0], [3.0, 5.0]])
 
-#: start and goal of :func:`robots5` on the 6x6 grid: robots 1 and 2, and robots 3 and
-#: 4, trade places across a square; robot 5 ends where it started
-ROBOTS5_START = np.array([[1.0, 1.0], [3.0, 1.0], [3.0, 3.0], [1.0, 3.0], [4.0, 4.0]])
-ROBOTS5_GOAL = np.array([[3.0, 1.0], [1.0, 1.0], [1.0, 3.0], [3.0, 3.0], [4.0, 4.0]])
+#: start and goal of :func:`robots5` on the 6x6 grid: robots 1 and 3 trade places along
+#: a row past robot 2 (as :data:`ROBOTS3_ROW_START`), robots 2, 4 and 5 end where they
+#: started (5 classes of cost 12)
+ROBOTS5_START = np.array([[0.0, 2.0], [2.0, 2.0], [4.0, 2.0], [0.0, 4.0], [4.0, 4.0]])
+ROBOTS5_GOAL = np.array([[4.0, 2.0], [2.0, 2.0], [0.0, 2.0], [0.0, 4.0], [4.0, 4.0]])
 
 
 def robots4(start=None, goal=None, keys: str = "braid") -> Scenario:
@@ -182,8 +185,8 @@ def robots5(start=None, goal=None, keys: str = "braid") -> Scenario:
     """Five robots on a 6x6 grid trading places, 5 classes keyed by their braids.
 
     The joint graph has 36^5 (about 6 x 10^7) ids and joint degree up to 3,124; the
-    search keeps arrays over every id (about 1.1 GB), so the scenario raises
-    ``max_states`` to the id count.
+    search keeps arrays over every id (about 1.1 GB: 1.5 GB in all), so the scenario
+    raises ``max_states`` to the id count.
     """
     return _robots("robots5", "5 robots on a 6x6 grid trading places, joint degree 3124",
                    5, 6, ROBOTS5_START if start is None else start,
@@ -197,7 +200,11 @@ def _robots(name, description, n, side, start, goal, keys) -> Scenario:
     space = CoordinationSpace(n)
     graph = joint_grid_graph(grid_graph((side, side), connectivity=4), n)
     solver = BraidKeySolver(space) if keys == "braid" else None
-    options = {"max_states": max(DEFAULT_MAX_STATES, graph.n_vertices)}
+    options = {} if n < 4 else {
+        # buckets of one unit: the search settles f <= C* + 1 only (the default width,
+        # the heaviest arc at the start, is N: five robots explored f < 15 for C* = 12,
+        # 10x the time and memory); the state cap follows the id count
+        "bucket_width": 1.0, "max_states": max(1 << 27, graph.n_vertices)}
     return Scenario(name, description, space, graph, np.asarray(start, dtype=float),
                     np.asarray(goal, dtype=float), 5, solver, options)
 

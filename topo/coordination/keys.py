@@ -22,8 +22,9 @@ What the keys prove:
   faithful: ``complete`` is True, and :meth:`is_identity` answers True, only when an
   isomorphism to P_N has been verified (``isomorphism=`` in the constructor).
 
-The canonical form is :func:`braid_key` (one function, so the canonical form can be
-swapped without touching the search).
+The canonical form is :func:`braid_key`, Garside's left normal form (one function, so
+the canonical form can be swapped without touching the search); :func:`artin_key`
+(Artin's action) is a second, independent one for cross-checks.
 
 Examples
 --------
@@ -32,8 +33,10 @@ Examples
 >>> k = s.class_key("u12 u23")
 >>> s.extend_key(s.class_key("u12"), s.presentation.word("u23")) == k
 True
->>> s.class_key("u23 u13- u12") == s.class_key("u12 u23 u13-")    # central A12 A13 A23
+>>> s.class_key("u12 u13- u23") == s.class_key("u23 u12 u13-")    # A12 A13 A23 is central
 True
+>>> s.class_key("u12 u23") == s.class_key("u23 u12")
+False
 >>> s.is_identity("u12 u12^-1"), s.is_identity("u12")
 (True, False)
 
@@ -51,7 +54,7 @@ from collections.abc import Hashable, Sequence
 from typing import Any
 
 from fpgroups import Isomorphism, Word
-from fpgroups.braids import artin_action, braid_is_trivial
+from fpgroups.braids import LeftNormalForm, artin_action, braid_is_trivial, left_normal_form
 from fpgroups.errors import SolverError, VerificationError
 from fpgroups.presentation import WordInput
 from fpgroups.solvers.base import Solver
@@ -59,17 +62,18 @@ from fpgroups.solvers.base import Solver
 from ..errors import DerivationMismatchError
 from .braids import braid_images
 
-__all__ = ["BraidKey", "BraidKeySolver", "braid_key", "extend_braid_key"]
+__all__ = ["BraidKey", "BraidKeySolver", "braid_key", "extend_braid_key", "key_order",
+           "artin_key"]
 
-#: A canonical form of a braid on n strands: hashable and totally ordered.
-BraidKey = tuple
+#: The class key: Garside's left normal form of the braid (frozen, hashable).
+BraidKey = LeftNormalForm
 
 
 def braid_key(braid: Sequence[int], n: int) -> BraidKey:
     """Return the canonical form of a braid word on ``n`` strands (the class key).
 
-    Today: Artin's action on F_n, the images of ``x_1..x_n`` as letter tuples (the
-    action is faithful, so equal braids and only they have equal keys).
+    It is Garside's left normal form (:func:`fpgroups.braids.left_normal_form`): equal
+    braids and only they have equal keys.
 
     Raises
     ------
@@ -81,33 +85,47 @@ def braid_key(braid: Sequence[int], n: int) -> BraidKey:
     >>> braid_key([1, -1], 2) == braid_key([], 2), braid_key([1, 1], 2) == braid_key([], 2)
     (True, False)
     """
-    return tuple(w.letters for w in artin_action(braid, n))
+    return left_normal_form(braid, n)
 
 
 def extend_braid_key(key: BraidKey, braid: Sequence[int], n: int) -> BraidKey:
-    """Return the key of ``b * braid`` from the key of ``b`` (no recomputation of ``b``).
+    """Return the key of ``b * braid`` from the key of ``b`` (``b`` is not recomputed).
 
-    Artin's action applies letters on the right: ``phi_{b s} = phi_b o phi_s``, so the
-    images of ``b`` are updated letter by letter, as :func:`fpgroups.braids.artin_action`
-    does from the identity.
+    The product of left normal forms left-weights the new factors in
+    (:meth:`fpgroups.braids.LeftNormalForm.__mul__`).
 
     Examples
     --------
     >>> extend_braid_key(braid_key([1, 2], 3), [-2, 1], 3) == braid_key([1, 2, -2, 1], 3)
     True
     """
-    images = [Word._from_reduced(x) for x in key]
-    if len(images) != n:
-        raise SolverError(f"a key of {len(images)} strands cannot be extended as a braid on "
-                          f"{n} strands")
-    for letter in braid:
-        k = abs(letter) - 1
-        a, b = images[k], images[k + 1]
-        if letter > 0:
-            images[k], images[k + 1] = a * b * a.inverse(), a
-        else:
-            images[k], images[k + 1] = b, b.inverse() * a * b
-    return tuple(w.letters for w in images)
+    if not isinstance(key, LeftNormalForm) or key.n != n:
+        raise SolverError(f"{key!r} is not the key of a braid on {n} strands")
+    return key * left_normal_form(braid, n)
+
+
+def key_order(key: BraidKey) -> tuple:
+    """Return a total order on keys: canonical length, then ``inf``, then the factors.
+
+    Examples
+    --------
+    >>> key_order(braid_key([], 3)) < key_order(braid_key([1], 3))
+    True
+    """
+    return (len(key.factors), key.inf, key.factors)
+
+
+def artin_key(braid: Sequence[int], n: int) -> tuple:
+    """Return a second canonical key: the images of ``x_1..x_n`` under Artin's action.
+
+    Independent of Garside's normal form (Artin's action is faithful), for cross-checks.
+
+    Examples
+    --------
+    >>> artin_key([1, 2, 1], 3) == artin_key([2, 1, 2], 3)
+    True
+    """
+    return tuple(w.letters for w in artin_action(braid, n))
 
 
 class BraidKeySolver(Solver):
@@ -151,6 +169,7 @@ class BraidKeySolver(Solver):
         images = braid_images(space)
         table = tuple(tuple(images[name]) for name in space.generator_names)
         self.space, self.n, self.images = space, n, table
+        self._steps: dict[Word, LeftNormalForm] = {}
         for k, r in enumerate(self.presentation.relators):
             if not braid_is_trivial(self.braid(r), n):
                 raise DerivationMismatchError(
@@ -189,8 +208,18 @@ class BraidKeySolver(Solver):
         return braid_key(self.braid(w), self.n)
 
     def extend_key(self, key: Hashable, w: WordInput) -> Hashable:
-        """Return the key of ``u * w`` given the key of ``u``."""
-        return extend_braid_key(key, self.braid(w), self.n)  # type: ignore[arg-type]
+        """Return the key of ``u * w`` given the key of ``u`` (``w``'s form is cached)."""
+        word = self.presentation.word(w)
+        step = self._steps.get(word)
+        if step is None:
+            step = self._steps[word] = braid_key(self.braid(word), self.n)
+        if not isinstance(key, LeftNormalForm) or key.n != self.n:
+            raise SolverError(f"{key!r} is not the key of a braid on {self.n} strands")
+        return key * step
+
+    def key_order(self, key: Hashable) -> tuple:
+        """Return the deterministic order of keys (:func:`key_order`)."""
+        return key_order(key)  # type: ignore[arg-type]
 
     def _reduce(self, word: Word) -> Word:
         return word          # not canonical: classes are compared by their keys
