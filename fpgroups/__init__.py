@@ -52,6 +52,8 @@ from .front_door import word_problem
 from .braids import LeftNormalForm, left_normal_form
 from .solvers import BraidSolver
 from .recognition import recognize_braid_group
+# robots keyed by braids (issue 14 part 3; layer 4): explicit proofs by relator substitutions
+from .dehn import search_proof
 
 try:
     __version__ = _version("fpgroups")
@@ -82,4 +84,6 @@ __all__ = [
     "Runner", "OrderingRace", "DehnSearch", "RecognitionSearch",
     # Garside braid solver (issue 14 part 2)
     "LeftNormalForm", "left_normal_form", "BraidSolver", "recognize_braid_group",
+    # robots keyed by braids (issue 14 part 3)
+    "search_proof",
 ]

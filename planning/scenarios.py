@@ -38,14 +38,13 @@ from topo.knots import LinkComplement
 from .errors import InvalidQueryError
 from .grids import grid_graph
 from .joint import joint_grid_graph
-from .kernel import DEFAULT_MAX_STATES
 from .search import homotopy_classes
 
 if TYPE_CHECKING:
     from topo.space import Space
 
-__all__ = ["Scenario", "planar", "tori", "robots3", "robots4", "robots5", "trefoil", "hopf", "torus_knot_genus2",
-           "SCENARIOS", "get", "ROBOTS3_PAPER_WORDS"]
+__all__ = ["Scenario", "planar", "tori", "robots3", "robots4", "robots5", "trefoil", "hopf",
+           "torus_knot_genus2", "SCENARIOS", "get", "ROBOTS3_PAPER_WORDS"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -246,8 +245,8 @@ def torus_knot_genus2(resolution: int = 40) -> Scenario:
 
 
 SCENARIOS = {"planar": planar, "planar-loops": lambda: planar(loops=True), "tori": tori,
-             "robots3": robots3, "robots4": robots4, "robots5": robots5, "trefoil": trefoil, "hopf": hopf,
-             "torus-knot": torus_knot_genus2}
+             "robots3": robots3, "robots4": robots4, "robots5": robots5, "trefoil": trefoil,
+             "hopf": hopf, "torus-knot": torus_knot_genus2}
 
 
 def get(name: str) -> Scenario:

@@ -17,6 +17,8 @@ from .planar import PlanarSpace
 from .tori import TorusSpace
 from .knots import LinkComplement
 from .coordination import CoordinationSpace
+# robots keyed by braids (issue 14 part 3)
+from .coordination import BraidKeySolver, proven_pure_braid_isomorphism
 
 __all__ = ["Space", "SpaceBase", "PlanarSpace", "TorusSpace", "LinkComplement",
-           "CoordinationSpace"]
+           "CoordinationSpace", "BraidKeySolver", "proven_pure_braid_isomorphism"]

@@ -23,7 +23,8 @@ from .algorithm import (
 )
 from .cancellation import SmallCancellation, small_cancellation
 from .check import DehnCheck, check_dehn
+from .proof_search import search_proof
 
-__all__ = ["DehnSolver", "DehnReduction", "Replacement", "dehn_method", "TREFOIL_DEHN",
-           "symmetrized_with_provenance", "small_cancellation", "SmallCancellation",
+__all__ = ["search_proof", "DehnSolver", "DehnReduction", "Replacement", "dehn_method",
+           "TREFOIL_DEHN", "symmetrized_with_provenance", "small_cancellation", "SmallCancellation",
            "check_dehn", "DehnCheck", "DehnSearch"]

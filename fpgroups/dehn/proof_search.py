@@ -86,8 +86,8 @@ def search_proof(P: Presentation, w: WordInput, *, max_length: int | None = None
     longest = max((len(r) for r in P.relators), default=0)
     limit = len(word) + longest if max_length is None else int(max_length)
     by_first: dict[int, list[tuple[tuple[int, ...], int, int, Word]]] = defaultdict(list)
-    for z, i, e, h in symmetrized_with_provenance(P):
-        by_first[z.letters[0]].append((z.letters, i, e, h))
+    for sym, i, e, h in symmetrized_with_provenance(P):
+        by_first[sym.letters[0]].append((sym.letters, i, e, h))
     deadline = time.perf_counter() + max_seconds
     start = word.letters
     parent: dict[tuple[int, ...], tuple[tuple[int, ...], Factor] | None] = {start: None}

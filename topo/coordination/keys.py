@@ -225,7 +225,7 @@ class BraidKeySolver(Solver):
         return word          # not canonical: classes are compared by their keys
 
     def is_identity(self, w: WordInput) -> bool | None:
-        """False when the braid is nontrivial (proven); True when trivial and ``complete``.
+        """Return False when the braid is nontrivial (proven), True when trivial and ``complete``.
 
         A word that freely reduces to the empty word is trivial whatever ``complete``.
         """
