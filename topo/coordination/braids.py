@@ -149,8 +149,10 @@ def pure_braid_isomorphism(space):
     sigma' turns it into '-', and ``t_ij`` is the all-minus piece ``u_{i,j/-...-}``;
     then ``t_ij -> A_ij``. Backward: ``A_ij -> t_ij``. Under the braid map,
     ``t_ij`` is exactly Artin's ``A_ij``. Call ``.verify()`` on the result to prove it
-    (N = 3, 4: every check proven, by free reduction and Knuth-Bendix; N = 5: the
-    solvers of fpgroups do not decide all checks yet).
+    (N = 3, 4: every check proven by free reduction, Knuth-Bendix and Garside's normal
+    form; N = 5: the geometric side needs the explicit proofs of
+    :func:`topo.coordination.proofs.proven_pure_braid_isomorphism`, which proves every
+    check for N = 3, 4, 5).
 
     Examples
     --------
