@@ -61,6 +61,7 @@ from fpgroups.solvers.base import Solver
 
 from ..errors import DerivationMismatchError
 from .braids import braid_images
+from .space import CoordinationSpace
 
 __all__ = ["BraidKey", "BraidKeySolver", "braid_key", "extend_braid_key", "key_order",
            "artin_key"]
@@ -160,7 +161,6 @@ class BraidKeySolver(Solver):
     method = "braid"
 
     def __init__(self, space, *, isomorphism: Isomorphism | None = None):
-        from .space import CoordinationSpace
         if not isinstance(space, CoordinationSpace):
             raise SolverError(f"BraidKeySolver needs a CoordinationSpace, got "
                               f"{type(space).__name__}")
