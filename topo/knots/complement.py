@@ -253,6 +253,15 @@ class LinkComplement(SegmentWords, SpaceBase):
         ends = np.linalg.norm(np.r_[a[own], b[own]] - p, axis=1)
         others = np.linalg.norm(np.delete(cr.point, c, axis=0) - p, axis=1)
         rho = 0.25 * min(dist.min(), ends.min(), others.min() if len(others) else np.inf)
+        # The loop passes under the over-strand and over the under-strand where it meets
+        # them in projection, rho away from the crossing: a strand climbing more than half
+        # the gap over rho would put the loop on its wrong side (issue 13, item 7). Size
+        # rho by the steeper strand's slope so each stays within a quarter of the gap.
+        dz = np.abs(segs.end[own, 2] - segs.start[own, 2])
+        slope = float(np.max(dz / np.linalg.norm(ab[own], axis=1)))
+        gap = cr.height_over[c] - cr.height_under[c]
+        if slope > 0:
+            rho = min(rho, 0.25 * gap / slope)
         angles = 0.3 + 2 * np.pi * np.arange(n + 1) / n
         h = 0.5 * (cr.height_over[c] + cr.height_under[c])
         loop = np.c_[p[0] + rho * np.cos(angles), p[1] + rho * np.sin(angles),
