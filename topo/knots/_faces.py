@@ -35,7 +35,7 @@ def crossing_rays(D) -> np.ndarray:
 
 
 def trace_faces(next_half: np.ndarray, piece_area: np.ndarray, expected: int, what: str,
-                direction=None) -> tuple[np.ndarray, int]:
+                direction=None, n_parts: int = 1) -> tuple[np.ndarray, int]:
     """Face labels of the half-edges (0 = unbounded, 1..q bounded) and the face count.
 
     Parameters
@@ -48,6 +48,10 @@ def trace_faces(next_half: np.ndarray, piece_area: np.ndarray, expected: int, wh
         The number of faces of a connected plane map (Euler's formula).
     what : str
         What is traced, for the error message ("the diagram", "the projected graph").
+    n_parts : int
+        Number of connected parts of the map (a split link diagram): the unbounded face is
+        traced once round each part, so ``n_parts`` cycles of negative area are expected;
+        they become the one face 0.
 
     Raises
     ------
@@ -70,10 +74,16 @@ def trace_faces(next_half: np.ndarray, piece_area: np.ndarray, expected: int, wh
     half_area[0::2], half_area[1::2] = piece_area, -piece_area
     area = np.bincount(face, weights=half_area, minlength=n_found)
     negative = np.flatnonzero(area < 0)
-    if n_found != expected or len(negative) != 1:
+    if n_found != expected or len(negative) != n_parts:
         raise IrregularProjectionError(
             f"{what} is not connected ({n_found} faces, {expected} expected for a connected "
             "plane map; a split link or graph in this projection)", direction)
+    if n_parts > 1:   # one unbounded face, traced round each part: merge the cycles
+        merged = np.arange(n_found)
+        merged[negative] = negative[0]
+        _, compact = np.unique(merged, return_inverse=True)
+        face, n_found = compact[face], n_found - n_parts + 1
+        negative = compact[negative[:1]]
     return renumber_faces(face, int(negative[0]), n_found), n_found
 
 

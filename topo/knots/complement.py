@@ -135,6 +135,10 @@ class LinkComplement(SegmentWords, SpaceBase):
             between strands at a crossing and between any two points of the curves more
             than ``pi * radius`` apart along them, at most 2% of the curve's size.
 
+        A split link (components falling into parts joined by no crossing) gets the free
+        product of the parts' Dehn presentations, in a projection where no part is seen
+        inside a region of another; a component without crossings is a free factor Z.
+
         Raises
         ------
         IrregularProjectionError

@@ -64,26 +64,25 @@ class Diagram:
     Raises
     ------
     IrregularProjectionError
-        If the projection is not regular or the diagram is not connected.
+        If the projection is not regular, or a split diagram has a part inside a bounded
+        region of another.
+
+    Notes
+    -----
+    A split diagram (parts joined by no crossing, issue 13 item 8) is accepted when each
+    part lies in the unbounded region of the others: the regions are then the bounded
+    regions of the parts, the Dehn presentation is the free product of the parts'
+    presentations, and each lifted surface lies over its own part. A component without
+    crossings is one closed piece through a marker event (``ev_cross == -1``) and one
+    bounded region, a free factor Z. ``part_of_component`` labels the parts.
     """
 
     def __init__(self, segs: SegmentTable, direction=None):
         check_regular(segs, direction)
         self.segs = segs
         self.crossings = c = find_crossings(segs, direction)
-        self.n_crossings = C = len(c)
-        if C == 0 and len(segs.first) > 2:
-            raise IrregularProjectionError(
-                "the diagram is not connected: a component has no crossing (a split link "
-                "in this projection; move the components so their projections overlap)",
-                direction)
+        self.n_crossings = len(c)
         self._build_events()
-        lonely = np.flatnonzero(np.diff(self.ev_first) == 0)
-        if C and len(lonely):   # issue 13, item 8: was an IndexError in _build_arcs
-            raise IrregularProjectionError(
-                f"the diagram is not connected: component {int(lonely[0])} has no crossing "
-                "(a split link in this projection; split links, whose group is the free "
-                "product of the parts' groups, are not supported yet)", direction)
         self._build_faces(direction)
         self._build_arcs()
         self._build_slabs()
@@ -92,15 +91,24 @@ class Diagram:
     def _build_events(self) -> None:
         c, segs = self.crossings, self.segs
         C = len(c)
-        seg = np.concatenate([c.over, c.under])
-        par = np.concatenate([c.t_over, c.t_under])
+        n_comp = len(segs.first) - 1
+        # a split link (issue 13, item 8): a component without crossings gets one marker
+        # event (no crossing, ``ev_cross == -1``) at its first vertex, so that it is one
+        # closed piece; a lone unknot keeps the event-free special case
+        has_event = np.zeros(n_comp, dtype=bool)
+        has_event[segs.component[c.over]] = True
+        has_event[segs.component[c.under]] = True
+        lonely = np.flatnonzero(~has_event) if n_comp > 1 or C else np.zeros(0, np.int64)
+        self.lonely_components = lonely
+        L = len(lonely)
+        seg = np.concatenate([c.over, c.under, segs.first[lonely]])
+        par = np.concatenate([c.t_over, c.t_under, np.zeros(L)])
         order = np.lexsort((par, seg))
         self.ev_seg, self.ev_t = seg[order], par[order]
-        self.ev_cross = np.concatenate([np.arange(C), np.arange(C)])[order]
+        self.ev_cross = np.concatenate([np.arange(C), np.arange(C), np.full(L, -1)])[order]
         self.ev_over = (order < C)
         self.ev_key = self.ev_seg + self.ev_t
         comp = segs.component[self.ev_seg]
-        n_comp = len(segs.first) - 1
         self.ev_first = np.searchsorted(comp, np.arange(n_comp + 1))
         E = len(seg)
         idx = np.arange(E)
@@ -109,8 +117,11 @@ class Diagram:
         self.ev_prev = np.where(idx - 1 >= lo, idx - 1, hi - 1)
         where = np.empty(E, dtype=np.int64)
         where[order] = idx
-        self.event_of_over, self.event_of_under = where[:C], where[C:]
+        self.event_of_over, self.event_of_under = where[:C], where[C:2 * C]
         self.n_pieces = max(E, 1)  # piece p starts at event p (one closed piece if E == 0)
+        self.part_of_component = _parts(n_comp, segs.component[c.over],
+                                        segs.component[c.under])
+        self.n_parts = int(self.part_of_component.max()) + 1
 
     def piece_at(self, seg: np.ndarray, t: np.ndarray) -> np.ndarray:
         """Return the piece containing parameter ``t`` of global segment ``seg`` (vectorized)."""
@@ -124,7 +135,7 @@ class Diagram:
     # -- faces ---------------------------------------------------------------------
     def _build_faces(self, direction) -> None:
         C = len(self.crossings)
-        if C == 0:  # one component, no crossing: inside and outside
+        if len(self.ev_key) == 0:  # one component, no crossing: inside and outside
             area = self.piece_area(0)
             inside_left = area > 0
             self.left_face = np.array([1 if inside_left else 0])
@@ -134,19 +145,65 @@ class Diagram:
             self.rays = np.zeros((0, 4), dtype=np.int64)
             return
         self.rays = rays = crossing_rays(self)
-        H = 4 * C
-        origin = np.empty(H, dtype=np.int64)
-        position = np.empty(H, dtype=np.int64)
+        H = 2 * self.n_pieces
+        origin = np.full(H, -1, dtype=np.int64)
+        position = np.zeros(H, dtype=np.int64)
         origin[rays.ravel()] = np.repeat(np.arange(C), 4)
         position[rays.ravel()] = np.tile(np.arange(4), C)
         twin = np.arange(H) ^ 1
-        nxt = rays[origin[twin], (position[twin] - 1) % 4]
+        # a lone component's piece is a loop through its marker: each of its half-edges
+        # follows itself round its face
+        nxt = np.arange(H)
+        at_crossing = np.flatnonzero(origin[twin] >= 0)
+        tw = twin[at_crossing]
+        nxt[at_crossing] = rays[origin[tw], (position[tw] - 1) % 4]
         piece_area = np.array([self.piece_area(p) for p in range(H // 2)])
-        face, n_found = trace_faces(nxt, piece_area, C + 2, "the diagram", direction)
+        k = self.n_parts
+        # Euler's formula with k parts, the unbounded face traced once per part
+        face, n_found = trace_faces(nxt, piece_area, C + 2 * k, "the diagram", direction,
+                                    n_parts=k)
         self.half_face, self.next_half = face, nxt
         self.left_face, self.right_face = face[0::2], face[1::2]
         self.n_faces = n_found
         self.quadrants = face[rays]
+        if k > 1:
+            self._check_not_nested(direction)
+
+    def _check_not_nested(self, direction) -> None:
+        """Refuse a split diagram with a part inside a bounded region of another part.
+
+        The Dehn presentation is the free product of the parts' presentations only when
+        each part lies in the unbounded region of every other (a region with a hole is no
+        disk, and its lifted surface would meet the part inside): that is checked with one
+        vertex of each part against the outer boundary of every other part.
+        """
+        segs = self.segs
+        part = self.part_of_component
+        piece_part = part[segs.component[self.ev_seg]]
+        outer = {}
+        for h in np.flatnonzero(self.half_face == 0).tolist():
+            q = int(piece_part[h >> 1])
+            if q in outer:
+                continue
+            cycle, g = [], h
+            while True:
+                line = self.piece_polyline(g >> 1)[:, :2]
+                cycle.append(line if g % 2 == 0 else line[::-1])
+                g = int(self.next_half[g])
+                if g == h:
+                    break
+            outer[q] = np.concatenate(cycle)
+        first_comp = [int(np.argmax(part == q)) for q in range(self.n_parts)]
+        for q, ring in outer.items():
+            for r in range(self.n_parts):
+                if r == q:
+                    continue
+                pt = segs.start[segs.first[first_comp[r]], :2]
+                if _inside(pt, ring):
+                    raise IrregularProjectionError(
+                        f"split link: component {first_comp[r]} lies inside a region of "
+                        f"component {first_comp[q]} in this projection (its group would not "
+                        "be the free product); try another projection", direction)
 
     def piece_polyline(self, p: int) -> np.ndarray:
         """Return the 3-D polyline of piece ``p`` (crossing point to crossing point)."""
@@ -322,3 +379,30 @@ class Diagram:
             height = np.where(face > 0, z_dn + s * (z_up - z_dn), np.nan)
         return face, height
 
+
+
+def _parts(n_comp: int, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Label the parts of a link diagram: components joined by crossings (union-find)."""
+    root = list(range(n_comp))
+
+    def find(x: int) -> int:
+        while root[x] != x:
+            root[x] = root[root[x]]
+            x = root[x]
+        return x
+    for x, y in set(zip(a.tolist(), b.tolist(), strict=True)):
+        rx, ry = find(x), find(y)
+        if rx != ry:
+            root[max(rx, ry)] = min(rx, ry)
+    roots = [find(x) for x in range(n_comp)]
+    label = {r: i for i, r in enumerate(dict.fromkeys(roots))}
+    return np.array([label[r] for r in roots], dtype=np.int64)
+
+
+def _inside(p: np.ndarray, ring: np.ndarray) -> bool:
+    """Even-odd test of point ``p`` against the closed polyline ``ring`` (p not on it)."""
+    a, b = ring, np.roll(ring, -1, axis=0)
+    straddle = (a[:, 1] > p[1]) != (b[:, 1] > p[1])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        x = a[:, 0] + (p[1] - a[:, 1]) * (b[:, 0] - a[:, 0]) / (b[:, 1] - a[:, 1])
+    return bool(np.count_nonzero(straddle & (x > p[0])) % 2)
