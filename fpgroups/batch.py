@@ -32,6 +32,7 @@ Examples
 
 from __future__ import annotations
 
+import logging
 import math
 import multiprocessing
 import os
@@ -194,10 +195,32 @@ def open_executor(processes: int | None = None, dask_workers: int | None = None,
         with _connect(distributed, scheduler, connect_timeout) as client:
             yield client
         return
-    with distributed.LocalCluster(n_workers=dask_workers, threads_per_worker=1,
-                                  processes=True, dashboard_address=None) as cluster, \
-            distributed.Client(cluster) as client:
+    with _workers_ignore_sigint():
+        cluster = distributed.LocalCluster(n_workers=dask_workers, threads_per_worker=1,
+                                           processes=True, dashboard_address=None,
+                                           silence_logs=logging.ERROR)
+    with cluster, distributed.Client(cluster) as client:
         yield client
+
+
+@contextmanager
+def _workers_ignore_sigint() -> Iterator[None]:
+    """Start worker processes with SIGINT ignored (they inherit it), then restore ours.
+
+    Ctrl-C sends SIGINT to the whole process group: Dask's worker processes printed a
+    KeyboardInterrupt traceback each (issue 13, item 14). Ignoring it while the cluster
+    starts lets only this process see it later; closing the cluster then stops the
+    workers. A Ctrl-C during the start itself (seconds) is ignored. Off the main thread
+    (where signals cannot be set) nothing changes.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    old = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, old)
 
 
 def _connect(distributed, scheduler, timeout: float):

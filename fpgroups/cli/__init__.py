@@ -14,7 +14,9 @@ from __future__ import annotations
 import argparse
 import importlib
 import json
+import os
 import pkgutil
+import stat
 import sys
 from collections.abc import Callable
 from typing import Any
@@ -108,14 +110,35 @@ def load_presentation(text: str):
 
 
 def _read_text_file(path: str) -> str:
-    """Read at most :data:`MAX_FILE_BYTES` of UTF-8 text from ``path`` (typed errors)."""
+    """Read at most :data:`MAX_FILE_BYTES` of UTF-8 text from ``path`` (typed errors).
+
+    FIFOs and sockets are refused (a read may wait forever for a writer); regular files
+    and devices are read up to the limit.
+    """
     try:
-        with open(path, "rb") as fh:
-            data = fh.read(MAX_FILE_BYTES + 1)
+        # O_NONBLOCK: opening a FIFO for reading blocks until a writer opens it (issue 13,
+        # item 14); nothing is read before the file's kind is known
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
     except ValueError:   # an embedded NUL byte in the path
         raise UnreadableInputError(f"cannot read {path!r}: not a valid file name") from None
     except OSError as e:
         raise UnreadableInputError(f"cannot read {path!r}: {e.strerror or e}") from None
+    try:
+        mode = os.fstat(fd).st_mode
+        if stat.S_ISFIFO(mode) or stat.S_ISSOCK(mode):
+            kind = "a FIFO" if stat.S_ISFIFO(mode) else "a socket"
+            raise UnreadableInputError(f"cannot read {path!r}: not a regular file ({kind}, "
+                                       "whose reader can wait forever); copy it to a file")
+        if hasattr(os, "set_blocking"):
+            os.set_blocking(fd, True)
+        with os.fdopen(fd, "rb") as fh:
+            fd = -1
+            data = fh.read(MAX_FILE_BYTES + 1)
+    except OSError as e:
+        raise UnreadableInputError(f"cannot read {path!r}: {e.strerror or e}") from None
+    finally:
+        if fd >= 0:
+            os.close(fd)
     if len(data) > MAX_FILE_BYTES:
         raise UnreadableInputError(f"cannot read {path!r}: longer than the limit of "
                                    f"{MAX_FILE_BYTES} bytes (fpgroups.cli.MAX_FILE_BYTES)")

@@ -73,6 +73,26 @@ def test_an_endless_device_is_read_no_further_than_the_cap():
     assert time.monotonic() - t0 < 30
 
 
+def test_a_fifo_is_refused_naming_it_not_read_forever(tmp_path):
+    """Before: ``open`` of a FIFO with no writer blocked the command line for ever."""
+    fifo = tmp_path / "pipe"
+    os.mkfifo(fifo)
+    t0 = time.monotonic()
+    p = run("fpgroups", "invariants", f"@{fifo}", timeout=60)
+    line = one_line_error(p, "not a regular file (a FIFO")
+    assert str(fifo) in line and time.monotonic() - t0 < 30
+    import fpgroups as fg
+    from fpgroups.cli import load_presentation
+    old = signal.signal(signal.SIGALRM, lambda *a: pytest.fail("the loader blocked"))
+    signal.alarm(20)
+    try:
+        with pytest.raises(fg.UnreadableInputError, match="FIFO"):
+            load_presentation(f"@{fifo}")
+    finally:
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, old)
+
+
 def test_the_loader_raises_typed_errors(bad_files):
     import fpgroups as fg
     from fpgroups.cli import load_presentation
@@ -181,3 +201,44 @@ def test_ctrl_c_during_a_parallel_sweep_leaves_one_line_and_no_process():
     while _group(p.pid) and time.monotonic() < deadline:
         time.sleep(0.05)
     assert _group(p.pid) == []             # no worker left behind
+
+
+@pytest.mark.parametrize("pool, n_procs", [(["--processes", "2"], 3),
+                                           (["--dask-workers", "2"], 4)],
+                         ids=["processes", "dask"])
+def test_ctrl_c_during_a_batch_leaves_one_line_and_no_worker(pool, n_procs):
+    """SIGINT to the process group of ``hplan batch`` on local processes or a Dask cluster.
+
+    Before: each Dask worker printed a KeyboardInterrupt traceback and the cluster's close
+    logged cancelled tasks. The workers now start with SIGINT ignored (a Ctrl-C during the
+    cluster's start is ignored, so it is sent again until the command ends).
+    """
+    if "--dask-workers" in pool:
+        pytest.importorskip("distributed", reason="needs the batch extra (dask.distributed)")
+    env = {**os.environ, "PYTHONWARNINGS": "ignore"}
+    p = subprocess.Popen([sys.executable, "-m", "planning", "batch", "planar", "--queries",
+                          "100000", *pool], cwd=ROOT, stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, text=True, env=env, start_new_session=True)
+    try:
+        deadline = time.monotonic() + 90
+        while len(_group(p.pid)) < n_procs and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert len(_group(p.pid)) >= n_procs, "the workers did not start"
+        time.sleep(3)
+        for _ in range(8):
+            os.killpg(p.pid, signal.SIGINT)
+            try:
+                out, err = p.communicate(timeout=15)
+                break
+            except subprocess.TimeoutExpired:
+                continue
+    finally:
+        if p.poll() is None:
+            os.killpg(p.pid, signal.SIGKILL)
+            p.wait()
+    assert p.returncode == 130, (p.returncode, err[-2000:])
+    assert err.strip().splitlines() == ["hplan batch: interrupted"], err[-3000:]
+    deadline = time.monotonic() + 10
+    while _group(p.pid) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert _group(p.pid) == []
