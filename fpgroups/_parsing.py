@@ -60,14 +60,49 @@ class _Runs:
     Powers of one letter stay one run however large the exponent, so ``a^1000000000
     a^-1000000000 b`` reduces to ``b`` without building a billion letters; every other
     value is bounded by :data:`MAX_WORD_LENGTH` before it is built.
+
+    A power of a longer word is kept symbolic, ``conj core^n conj^-1`` with ``core``
+    cyclically reduced (``_lazy``), until its runs are needed (issue 13, item 11): nested
+    powers multiply exponents, ``w^n w^-m`` adds them, and a power raised to 0 or cancelled
+    never builds its letters (``((..(a b)^2..)^2)^0``, 100 characters, built 8.4 million
+    letters and took 416 MB).
     """
 
-    __slots__ = ("letters", "counts", "length")
+    __slots__ = ("_letters", "_counts", "length", "_lazy")
 
-    def __init__(self, letters=None, counts=None, length=0):
-        self.letters: list[int] = letters if letters is not None else []
-        self.counts: list[int] = counts if counts is not None else []
+    def __init__(self, letters=None, counts=None, length=0, lazy=None):
+        self._letters: list[int] = letters if letters is not None else []
+        self._counts: list[int] = counts if counts is not None else []
         self.length = length
+        #: None, or (conj, core, n): the value is conj core^n conj^-1 (n >= 1, runs unbuilt)
+        self._lazy: tuple[_Runs, _Runs, int] | None = lazy
+
+    @property
+    def letters(self) -> list[int]:
+        self._force()
+        return self._letters
+
+    @property
+    def counts(self) -> list[int]:
+        self._force()
+        return self._counts
+
+    def _force(self) -> None:
+        """Build the runs of a symbolic power (its length was bounded when it was made)."""
+        if self._lazy is None:
+            return
+        conj, core, n = self._lazy
+        self._lazy = None
+        core_l, core_c = core.letters, core.counts
+        if core_l[0] == core_l[-1] and len(core_l) > 1:   # x^p M x^q: ends merge
+            x, p, q = core_l[0], core_c[0], core_c[-1]
+            mid_l, mid_c = core_l[1:-1], core_c[1:-1]
+            body = _Runs([x] + (mid_l + [x]) * n,
+                         [p] + (mid_c + [p + q]) * (n - 1) + mid_c + [q], n * core.length)
+        else:
+            body = _Runs(core_l * n, core_c * n, n * core.length)
+        out = conj.copy().extend(body).extend(conj.inverse())
+        self._letters, self._counts = out._letters, out._counts
 
     @classmethod
     def of(cls, letters) -> _Runs:
@@ -103,6 +138,14 @@ class _Runs:
 
     def extend(self, other: _Runs) -> _Runs:
         """Append ``other`` (cancellation happens only at the junction)."""
+        if other.length == 0:
+            return self
+        if self.length == 0:       # adopt other, symbolic or not (its lists copied)
+            self._letters, self._counts = list(other._letters), list(other._counts)
+            self.length, self._lazy = other.length, other._lazy
+            return self
+        if self._lazy is not None and other._lazy is not None and self._merge(other):
+            return self
         o_letters, o_counts = other.letters, other.counts
         letters, counts = self.letters, self.counts
         j, n = 0, len(o_letters)
@@ -139,20 +182,53 @@ class _Runs:
             self.length += carry + sum(o_counts[j + 1:])
         return self
 
+    def _merge(self, other: _Runs) -> bool:
+        """``c w^n c^-1 . c w^m c^-1 = c w^(n+m) c^-1`` (and ``w^-1``): True when done."""
+        assert self._lazy is not None and other._lazy is not None
+        conj, core, n = self._lazy
+        conj2, core2, m = other._lazy
+        if conj._key() != conj2._key():
+            return False
+        if core._key() == core2._key():
+            k = n + m
+        elif core._key() == core2.inverse()._key():
+            k = n - m
+        else:
+            return False
+        if k == 0:
+            self._letters, self._counts, self.length, self._lazy = [], [], 0, None
+        else:
+            base = core if k > 0 else core2
+            self.length = 2 * conj.length + abs(k) * core.length
+            self._lazy = (conj, base, abs(k))
+        return True
+
+    def _key(self) -> tuple[tuple[int, ...], tuple[int, ...]]:
+        return tuple(self.letters), tuple(self.counts)
+
     def copy(self) -> _Runs:
-        return _Runs(list(self.letters), list(self.counts), self.length)
+        if self._lazy is not None:
+            return _Runs(length=self.length, lazy=self._lazy)
+        return _Runs(list(self._letters), list(self._counts), self.length)
 
     def inverse(self) -> _Runs:
-        return _Runs([-x for x in reversed(self.letters)], self.counts[::-1], self.length)
+        if self._lazy is not None:
+            conj, core, n = self._lazy
+            return _Runs(length=self.length, lazy=(conj, core.inverse(), n))
+        return _Runs([-x for x in reversed(self._letters)], self._counts[::-1], self.length)
 
     def power(self, n: int, where) -> _Runs:
         """Return ``self ** n`` = conj core^n conj^-1 with core cyclically reduced."""
         if n < 0:
             return self.inverse().power(-n, where)
-        if n == 0 or not self.letters:
+        if n == 0 or self.length == 0:
             return _Runs()
         if n == 1:
             return self.copy()
+        if self._lazy is not None:           # (c w^m c^-1)^n = c w^(mn) c^-1
+            conj, core, m = self._lazy
+            where(2 * conj.length + n * m * core.length)
+            return _Runs(length=2 * conj.length + n * m * core.length, lazy=(conj, core, n * m))
         letters, counts = self.letters, self.counts
         i, j = 0, len(letters) - 1
         conj_l: list[int] = []
@@ -179,17 +255,11 @@ class _Runs:
         core_len = sum(core_c)
         if len(core_l) == 1:
             body = _Runs([core_l[0]], [core_c[0] * n], core_c[0] * n)
-        else:
-            where(2 * conj.length + n * core_len)
-            if core_l[0] == core_l[-1]:      # x^p M x^q: the ends merge between copies
-                x, p, q = core_l[0], core_c[0], core_c[-1]
-                mid_l, mid_c = core_l[1:-1], core_c[1:-1]
-                body = _Runs([x] + (mid_l + [x]) * n,
-                             [p] + (mid_c + [p + q]) * (n - 1) + mid_c + [q], n * core_len)
-            else:
-                body = _Runs(core_l * n, core_c * n, n * core_len)
-        out = conj.copy().extend(body)
-        return out.extend(conj.inverse())
+            out = conj.copy().extend(body)
+            return out.extend(conj.inverse())
+        where(2 * conj.length + n * core_len)   # symbolic: built when needed (_force)
+        core = _Runs(list(core_l), list(core_c), core_len)
+        return _Runs(length=2 * conj.length + n * core_len, lazy=(conj, core, n))
 
     def expand(self) -> tuple[int, ...]:
         out: list[int] = []
@@ -327,8 +397,8 @@ class _WordParser:
             kind, val, _ = self.t.peek()
             if kind == "name" or kind == "int" or (kind == "op" and val in "(["):
                 out.extend(self.factor())
-                if len(out.letters) > self.max_word_length:
-                    self._bound(out.length)
+                if len(out._letters) > self.max_word_length:   # runs, not letters:
+                    self._bound(out.length)    # a^N a^-N with N over the limit is fine
             elif kind == "op" and val == "*":
                 self.t.next()
                 kind, val, _ = self.t.peek()

@@ -165,8 +165,8 @@ odd_letters = st.lists(st.one_of(st.integers(-6, 6), st.integers(), st.booleans(
                  st.binary(max_size=20)))
 def test_fuzz_word(w):
     if isinstance(w, str):
-        # the same text under a 10^6-letter limit first: what expands past it costs up to
-        # 400 MB under the default 10^7 limit (test_expansion_memory_is_bounded, xfail)
+        # the same text under a 10^6-letter limit first (what expands past it may cost
+        # hundreds of MB under the default 10^7 limit when it is built)
         small = guarded("parse_word_text(max_word_length=10^6)", parse_word_text, w,
                         _P.generators, max_word_length=10**6, )
         if small is None:
@@ -379,13 +379,21 @@ def test_cli_load_presentation_non_text_is_typed(thing):
         load_presentation(thing)
 
 
-# not strict: the memory cap reads the process's peak RSS, so after an earlier, larger peak in
-# the same process this case can pass by accident (the defect stays until the parser's runs
-# are stored compactly)
-@pytest.mark.xfail(strict=False, reason=(
-    "issue 13 item 11 (found by the fuzzer): a 100-character word whose intermediate value "
-    "has 8.4 million letters (under the default max_word_length of 10^7) takes 416 MB and "
-    "1.8 s even though the result is empty; the parser's runs are lists of Python ints"))
-def test_expansion_memory_is_bounded():
-    text = "(" * 23 + "A B" + ")^2" * 22 + ")^0"
-    assert guarded("Presentation.word", _P.word, text) == Word()
+# issue 13 item 11 (found by the fuzzer): a 100-character word whose intermediate value has
+# 8.4 million letters took 416 MB and 1.8 s though the result is empty (the parser's powers
+# are symbolic now)
+_EXPANDING = ("(" * 23 + "A B" + ")^2" * 22 + ")^0",
+              # the same class: powers cancelling, nested powers of a conjugate, inverses
+              "(" * 22 + "A B" + ")^2" * 22 + " (b a)^4194304",
+              "(" * 22 + "b (A B a b) B" + ")^2" * 21 + ")^-1 (b (A B a b) B)^2097152",
+              "((a b a)^500000)^4 ((A B A)^-500000)^-4")
+
+
+@pytest.mark.parametrize("text", _EXPANDING, ids=["nested^0", "cancel", "conjugate", "inverse"])
+def test_expansion_memory_is_bounded(text):
+    @settings(max_examples=1, deadline=None, database=None)
+    @given(st.just(text))     # guarded() records hypothesis events: inside a test only
+    def check(t):
+        assert guarded("Presentation.word", _P.word, t) == Word()
+    check()
+    assert _P.word("((a b a)^500000)^4 ((A B A)^-500000)^-4 b") == Word([2])
