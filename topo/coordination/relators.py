@@ -41,6 +41,7 @@ from itertools import combinations, product
 import numpy as np
 
 from fpgroups import Presentation, Word
+from fpgroups._runner import budget_exceeded, deadline_after, past
 
 from ..errors import DerivationMismatchError
 
@@ -79,10 +80,24 @@ class RelatorLoop:
     word: Word
 
 
-def relator_loops(space) -> list[RelatorLoop]:
-    """All linking loops of the co-dimension-2 intersections, with their words."""
+def relator_loops(space, max_seconds: float | None = None) -> list[RelatorLoop]:
+    """All linking loops of the co-dimension-2 intersections, with their words.
+
+    Raises
+    ------
+    fpgroups.BudgetExceededError
+        When ``max_seconds`` (None: no bound) runs out; the clock is read before each
+        loop's word, so the call ends within the budget plus one loop's word.
+    """
     n = space.n_robots
-    loops = []
+    loops: list[RelatorLoop] = []
+    deadline = deadline_after(max_seconds)
+
+    def check() -> None:
+        if past(deadline):
+            raise budget_exceeded(
+                f"CoordinationSpace({n}): deriving the relators ran out of max_seconds="
+                f"{max_seconds} after {len(loops)} loops", None, f"max_seconds={max_seconds}")
     theta = 2 * np.pi * np.arange(13) / 12 + 0.05
     theta[-1] = theta[0]
     for m, nn, p in combinations(range(1, n + 1), 3):
@@ -97,6 +112,7 @@ def relator_loops(space) -> list[RelatorLoop]:
                 path = np.repeat(base[None], len(theta), axis=0)
                 for shift, rob in zip((0, -2, 2), (m, nn, p), strict=True):
                     path[:, rob - 1, 0] = 0.3 * np.cos(theta + shift * np.pi / 3)
+                check()
                 loops.append(RelatorLoop(kind, (m, nn, p), tuple(zip(others, signs, strict=True)),
                                          path, space.word(path)))
     for (i, j), (k, ll) in combinations(combinations(range(1, n + 1), 2), 2):
@@ -120,6 +136,7 @@ def relator_loops(space) -> list[RelatorLoop]:
                     path[:, ll - 1, 0] = cb - 0.15 * np.sin(theta)
                     kind = "2" if (yi, yk) == (0, 0) else "trivial"
                     sides_info = (("where", where),) + tuple(zip(relevant, sides, strict=True))
+                    check()
                     loops.append(RelatorLoop(kind, (i, j, k, ll), sides_info,
                                              path, space.word(path)))
     return loops
@@ -130,17 +147,19 @@ def _base(n: int) -> np.ndarray:
     return np.array([[10.0 + k, 5.0 + k] for k in range(1, n + 1)])
 
 
-def derived_relators(space) -> list[tuple[str, Word]]:
+def derived_relators(space, max_seconds: float | None = None) -> list[tuple[str, Word]]:
     """Distinct nontrivial loop words (one per cyclic class up to inversion), by type.
 
     Raises
     ------
     DerivationMismatchError
         Never in practice: if a loop of a 'trivial' intersection had a nontrivial word.
+    fpgroups.BudgetExceededError
+        When ``max_seconds`` runs out (see :func:`relator_loops`).
     """
     seen: dict[Word, str] = {}
     out = []
-    for loop in relator_loops(space):
+    for loop in relator_loops(space, max_seconds):
         core = loop.word.cyclically_reduce()
         if loop.kind == "trivial":
             if core:
@@ -163,10 +182,17 @@ def _rotate(core: Word) -> Word:
     return Word(letters[k:] + letters[:k])
 
 
-def derived_presentation(space) -> Presentation:
-    """Return the presentation with the derived relators (types 1a, 1b, 1c, then 2)."""
+def derived_presentation(space, max_seconds: float | None = None) -> Presentation:
+    """Return the presentation with the derived relators (types 1a, 1b, 1c, then 2).
+
+    Raises
+    ------
+    fpgroups.BudgetExceededError
+        When ``max_seconds`` (None: no bound) runs out (see :func:`relator_loops`).
+    """
     order = {"1a": 0, "1b": 1, "1c": 2, "2": 3}
-    rels = [w for _, w in sorted(derived_relators(space), key=lambda kw: order[kw[0]])]
+    rels = [w for _, w in sorted(derived_relators(space, max_seconds),
+                                 key=lambda kw: order[kw[0]])]
     return Presentation(space.generator_names, rels,
                         name=f"coordination space of {space.n_robots} robots")
 

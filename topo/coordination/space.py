@@ -50,6 +50,7 @@ import numpy as np
 
 from fpgroups import Presentation, Word
 
+from fpgroups._runner import deadline_after
 from fpgroups.errors import UnknownGeneratorError
 
 from .._csr import as_segments, build_csr
@@ -108,6 +109,11 @@ class CoordinationSpace(SpaceBase):
     n_robots : int
         Number of robots, 2 <= N <= 9 recommended (the number of generators is
         ``sum_{m<p} 2^(p-m-1)``: 4 for N = 3, 11 for N = 4, 26 for N = 5).
+    max_seconds : float, optional
+        Wall-clock budget of deriving the relators (on the first use of
+        :attr:`presentation`; N = 8 takes about a minute). None (default): no bound.
+        When it runs out, :class:`fpgroups.BudgetExceededError` is raised and nothing is
+        cached, so a later use tries again with the same budget.
 
     Attributes
     ----------
@@ -127,13 +133,14 @@ class CoordinationSpace(SpaceBase):
     """
 
     dim = 2
-    __slots__ = ("_n", "_pieces", "_names", "_index", "_pair_base", "_cache")
+    __slots__ = ("_n", "_pieces", "_names", "_index", "_pair_base", "_cache", "_max_seconds")
 
-    def __init__(self, n_robots: int):
+    def __init__(self, n_robots: int, max_seconds: float | None = None):
         if isinstance(n_robots, bool) or not isinstance(n_robots, (int, np.integer)) \
                 or n_robots < 2:
             raise InvalidObstacleError(f"n_robots must be an integer >= 2, got {n_robots!r}")
         n = int(n_robots)
+        deadline_after(max_seconds)   # validated now (InvalidArgumentError naming it)
         # sum over m < p of 2^(p-m-1) pieces: exponential in N, so counted before any is built
         count = sum((n - d) << (d - 1) for d in range(1, n))
         if count > MAX_PIECES:
@@ -159,6 +166,7 @@ class CoordinationSpace(SpaceBase):
         set_(self, "_index", index)
         set_(self, "_pair_base", base)
         set_(self, "_cache", {})
+        set_(self, "_max_seconds", max_seconds)
 
     def __repr__(self) -> str:
         return f"CoordinationSpace({self._n})"
@@ -206,7 +214,7 @@ class CoordinationSpace(SpaceBase):
         """pi_1 with relators derived from the geometry (see :mod:`topo.coordination.relators`)."""
         pres = self._cache.get("presentation")
         if pres is None:
-            pres = derived_presentation(self)
+            pres = derived_presentation(self, getattr(self, "_max_seconds", None))
             self._cache["presentation"] = pres
         return pres
 
