@@ -14,11 +14,15 @@ Examples
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
+
+import numpy as np
 
 from .._runner import OutOfBudget, budget_exceeded, deadline_after, past
 from ..errors import InvalidPresentationError
 from ..presentation import Presentation
+from ._modular import rank_and_minor
 
 __all__ = ['abelian_invariants', 'smith_normal_form', 'relation_matrix']
 
@@ -61,9 +65,69 @@ def smith_normal_form(M: Sequence[Sequence[int]], n_columns: int | None = None, 
                               f"{max_seconds}", None, f"max_seconds={max_seconds}") from None
 
 
+#: matrices with at most this many entries are reduced over Z directly
+_SMALL = 400
+
+
 def _smith(M: Sequence[Sequence[int]], deadline: float | None) -> list[int]:
-    """Return the Smith diagonal; raise :class:`OutOfBudget` when ``deadline`` passes."""
-    A = [list(row) for row in M if any(row)]
+    """Return the Smith diagonal; raise :class:`OutOfBudget` when ``deadline`` passes.
+
+    Past :data:`_SMALL` entries the elimination works modulo ``N = 2 |D|``, ``D`` a nonzero
+    maximal minor (:func:`~fpgroups.invariants._modular.rank_and_minor`, exact): the
+    nonzero invariant factors divide ``D``, so they are the diagonal entries' gcds with
+    ``N`` below ``N``, and no entry grows past ``N`` (issue 13, item 10: a dense 200 x 200
+    matrix took more than 100 s, its entries growing to thousands of digits).
+    """
+    A = [[int(x) for x in row] for row in M if any(row)]
+    if not A or len(A) * len(A[0]) <= _SMALL:
+        return _smith_reduce(A, deadline)
+    r, D = rank_and_minor(A, deadline)
+    N = 2 * abs(D)
+    diag = sorted(math.gcd(d, N) for d in _smith_units(A, deadline, N))
+    diag = [d for d in diag if d != N]
+    if len(diag) != r:     # cannot happen (the rank is exact); never answer wrongly
+        return _smith_reduce(A, deadline)
+    return diag
+
+
+def _smith_units(A: list[list[int]], deadline: float | None, N: int) -> list[int]:
+    """Diagonalize ``A`` over Z/N: unit pivots first (one pass each), then the rest.
+
+    A pivot that is a unit modulo N is scaled to 1 (multiplying a row by a unit is an
+    equivalence over Z/N), its column cleared with numpy's object arrays, and its row and
+    column dropped. When no entry is a unit, :func:`_smith_reduce` finishes modulo N.
+    """
+    B = np.array(A, dtype=object) % N
+    diag: list[int] = []
+    while B.size:
+        if past(deadline):
+            raise OutOfBudget("time")
+        B = B[np.any(B != 0, axis=1)]
+        if not B.size:
+            break
+        B = B[:, np.any(B != 0, axis=0)]
+        flat = B.ravel()
+        unit = next((k for k in np.flatnonzero(flat != 0).tolist()
+                     if math.gcd(int(flat[k]), N) == 1), None)
+        if unit is None:
+            return diag + _smith_reduce(B.tolist(), deadline, N)
+        i, j = divmod(unit, B.shape[1])
+        B[[0, i]] = B[[i, 0]]
+        B[:, [0, j]] = B[:, [j, 0]]
+        B[0] = B[0] * pow(int(B[0, 0]), -1, N) % N
+        B = (B[1:, 1:] - np.multiply.outer(B[1:, 0], B[0, 1:])) % N
+        diag.append(1)
+    return diag
+
+
+def _smith_reduce(A: list[list[int]], deadline: float | None, N: int = 0) -> list[int]:
+    """Diagonalize ``A`` in place by integer row and column operations (modulo N if N)."""
+    half = N // 2
+
+    def red(row: list[int]) -> list[int]:   # symmetric residues: |x| <= N / 2
+        return [(x + half) % N - half for x in row]
+    if N:
+        A = [r for r in (red(row) for row in A) if any(r)]
     diag: list[int] = []
     while A:
         if past(deadline):
@@ -81,6 +145,8 @@ def _smith(M: Sequence[Sequence[int]], deadline: float | None) -> list[int]:
             q = A[i][0] // p
             if q:
                 A[i] = [a - q * b for a, b in zip(A[i], A[0], strict=True)]
+                if N:
+                    A[i] = red(A[i])
             if A[i][0]:
                 done = False
         for j in range(1, len(A[0])):  # clear the row
@@ -88,6 +154,8 @@ def _smith(M: Sequence[Sequence[int]], deadline: float | None) -> list[int]:
             if q:
                 for row in A:
                     row[j] -= q * row[0]
+                    if N:
+                        row[j] = (row[j] + half) % N - half
             if A[0][j]:
                 done = False
         if not done:
@@ -95,6 +163,8 @@ def _smith(M: Sequence[Sequence[int]], deadline: float | None) -> list[int]:
         if any(x % p for row in A[1:] for x in row[1:]):  # enforce divisibility
             k = next(i for i in range(1, len(A)) if any(x % p for x in A[i][1:]))
             A[0] = [a + b for a, b in zip(A[0], A[k], strict=True)]
+            if N:
+                A[0] = red(A[0])
             continue
         diag.append(abs(p))
         A = [row[1:] for row in A[1:] if any(row[1:])]
