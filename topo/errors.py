@@ -34,10 +34,12 @@ from __future__ import annotations
 import numpy as np
 
 from fpgroups.errors import FPGroupsError
+from fpgroups.errors import InvalidArgumentError as _FPInvalidArgumentError
 
 __all__ = ["TopoError", "GeometryError", "InvalidObstacleError", "InvalidPathError",
            "IrregularProjectionError", "ObstacleCollisionError", "RobotCollisionError",
-           "NotALinkError", "UnknownCatalogueEntryError", "DerivationMismatchError"]
+           "NotALinkError", "UnknownCatalogueEntryError", "DerivationMismatchError",
+           "InvalidArgumentError"]
 
 
 class TopoError(FPGroupsError):
@@ -135,4 +137,12 @@ class DerivationMismatchError(TopoError):
     The objects derived twice: the crossing relator (from the planar map and from the
     path-word code), a vertex loop that should be freely trivial, a generator loop's word.
     A mismatch is a convention or geometry bug, worth reporting.
+    """
+
+
+class InvalidArgumentError(TopoError, _FPInvalidArgumentError):
+    """A non-geometric argument of a topo call (a budget, a count) is unusable.
+
+    Also an :class:`fpgroups.InvalidArgumentError`, so either may be caught; the message
+    names the argument.
     """

@@ -112,8 +112,15 @@ class PlanarSpace(SpaceBase):
 
     def __init__(self, polygons=(), disks=(), *, direction=None, representatives=None):
         obstacles: list = []
+        polygons = _obstacle_list(polygons, "polygons")
+        disks = _obstacle_list(disks, "disks")
         for k, poly in enumerate(polygons):
-            v = np.asarray(poly, dtype=float)
+            try:
+                v = np.asarray(poly, dtype=float)
+            except (TypeError, ValueError):
+                raise InvalidObstacleError(
+                    f"polygon {k}: vertices must be a finite (V>=3, 2) array, got "
+                    f"{poly!r:.80}") from None
             if v.ndim != 2 or v.shape[1] != 2 or len(v) < 3 or not np.isfinite(v).all():
                 raise InvalidObstacleError(
                     f"polygon {k}: vertices must be a finite (V>=3, 2) array")
@@ -294,6 +301,13 @@ class PlanarSpace(SpaceBase):
         Word([])
         """
         return super().word(path)
+
+
+def _obstacle_list(items, what: str) -> list:
+    """Return ``items`` as a list, or raise naming ``what`` if it is not a sequence of them."""
+    if isinstance(items, (str, bytes, dict)) or not hasattr(items, "__iter__"):
+        raise InvalidObstacleError(f"{what} must be a sequence, got {type(items).__name__}")
+    return list(items)
 
 
 def _check_obstacles(obstacles) -> None:

@@ -98,6 +98,10 @@ class TorusSpace(SpaceBase):
     __slots__ = ("_tori", "_slabs", "_presentation", "_surfaces")
 
     def __init__(self, tori=(), slabs=(), *, check: bool = True):
+        for what, items in (("tori", tori), ("slabs", slabs)):
+            if isinstance(items, (str, bytes, dict)) or not hasattr(items, "__iter__"):
+                raise InvalidObstacleError(f"{what} must be a sequence, got "
+                                           f"{type(items).__name__}")
         ts = tuple(_torus(k, t) for k, t in enumerate(tori))
         ss = tuple(_slab(k, s) for k, s in enumerate(slabs))
         surfaces = [("torus", i, None) for i in range(len(ts))]
@@ -256,11 +260,15 @@ def _slab(k, s) -> SlabHandlebody:
         outer, holes, z, thickness = s
         out = np.asarray(outer, float)
         hs = [np.asarray(h, float) for h in holes]
+        z, thickness = float(z), float(thickness)
     except (TypeError, ValueError):
         raise InvalidObstacleError(f"slab {k}: expected (outer, holes, z, thickness)") from None
     for poly in [out, *hs]:
-        if poly.ndim != 2 or poly.shape[1] != 2 or len(poly) < 3:
-            raise InvalidObstacleError(f"slab {k}: polygons must be (V>=3, 2) arrays")
+        if poly.ndim != 2 or poly.shape[1] != 2 or len(poly) < 3 or \
+                not np.isfinite(poly).all():
+            raise InvalidObstacleError(f"slab {k}: polygons must be finite (V>=3, 2) arrays")
+    if not (np.isfinite(z) and np.isfinite(thickness)):
+        raise InvalidObstacleError(f"slab {k}: z and thickness must be finite numbers")
     for j, h in enumerate(hs):
         if not points_strictly_in_polygon(h, out).all():
             raise InvalidObstacleError(

@@ -51,10 +51,11 @@ import numpy as np
 from fpgroups import Presentation, Word
 
 from fpgroups._runner import deadline_after
+from fpgroups.errors import InvalidArgumentError as FPInvalidArgumentError
 from fpgroups.errors import UnknownGeneratorError
 
 from .._csr import as_segments, build_csr
-from ..errors import InvalidObstacleError, RobotCollisionError
+from ..errors import InvalidArgumentError, InvalidObstacleError, RobotCollisionError
 from ..space import SpaceBase
 from .relators import derived_presentation
 
@@ -140,12 +141,17 @@ class CoordinationSpace(SpaceBase):
                 or n_robots < 2:
             raise InvalidObstacleError(f"n_robots must be an integer >= 2, got {n_robots!r}")
         n = int(n_robots)
-        deadline_after(max_seconds)   # validated now (InvalidArgumentError naming it)
+        try:
+            deadline_after(max_seconds)   # validated now, naming it
+        except FPInvalidArgumentError as e:
+            raise InvalidArgumentError(str(e)) from None
         # sum over m < p of 2^(p-m-1) pieces: exponential in N, so counted before any is built
-        count = sum((n - d) << (d - 1) for d in range(1, n))
+        # (in closed form: the sum itself took forever for n = 10**30, found by the fuzzer)
+        count = (1 << n) - n - 1 if n < 64 else MAX_PIECES + 1
         if count > MAX_PIECES:
+            shown = count if n < 64 else "more than 2^63"
             raise InvalidObstacleError(
-                f"n_robots={n} gives {count} surface pieces (generators), over the limit of "
+                f"n_robots={n} gives {shown} surface pieces (generators), over the limit of "
                 f"{MAX_PIECES} (topo.coordination.space.MAX_PIECES)")
         pieces, base = [], {}
         for m, p in combinations(range(1, n + 1), 2):

@@ -105,6 +105,9 @@ class LinkComplement(SegmentWords, SpaceBase):
         self._set("rejected", tuple(rejected))
         self._set("graph", graph)
         segs = diagram.segs
+        if not self.radius < segs.scale:    # 9e307 broke the tube index (fuzzer)
+            raise InvalidObstacleError(f"tube radius {self.radius} too large: not below the "
+                                       f"curves' size {segs.scale:.4g}")
         self._set("_tube", TubeIndex(segs.start, segs.end, radius))
         self._set("_cache", {})
         self._check_radius()
@@ -150,7 +153,16 @@ class LinkComplement(SegmentWords, SpaceBase):
         """
         if isinstance(components, np.ndarray) and components.ndim == 2:
             components = [components]
-        world = [np.asarray(c, dtype=float) for c in components]
+        if isinstance(components, (str, bytes, dict)) or not hasattr(components, "__iter__"):
+            raise InvalidObstacleError(f"components must be a sequence of (n, 3) arrays, got "
+                                       f"{type(components).__name__}")
+        world = []
+        for k, c in enumerate(components):
+            try:
+                world.append(np.asarray(c, dtype=float))
+            except (TypeError, ValueError):
+                raise InvalidObstacleError(f"component {k} must be an (n, 3) array of "
+                                           f"numbers, got {c!r:.80}") from None
         segment_table(world)  # validate shapes before trying directions
 
         def build(frame, d, origin):
@@ -208,7 +220,8 @@ class LinkComplement(SegmentWords, SpaceBase):
         if radius is not None:
             radius = _validated_radius(radius)
         if projection is not None:
-            directions = [np.asarray(projection, dtype=float)]
+            projection_frame(projection)   # a typed error for what is not a 3-vector
+            directions = [np.asarray(projection, dtype=float).reshape(3)]
         else:
             rng = np.random.default_rng(seed)
             directions = [np.array(_DEFAULT_DIRECTION)] + \

@@ -133,7 +133,11 @@ def projection_frame(direction) -> np.ndarray:
            [0., 1., 0.],
            [0., 0., 1.]])
     """
-    d = np.asarray(direction, dtype=float).reshape(3)
+    try:
+        d = np.asarray(direction, dtype=float).reshape(3)
+    except (TypeError, ValueError):
+        raise InvalidObstacleError(f"projection direction {direction!r:.80} is not a 3-vector"
+                                   ) from None
     norm = np.linalg.norm(d)
     if not np.isfinite(norm) or norm == 0:
         raise InvalidObstacleError(f"projection direction {direction!r} is not a nonzero vector")
