@@ -184,7 +184,8 @@ class _Runs:
 
     def _merge(self, other: _Runs) -> bool:
         """``c w^n c^-1 . c w^m c^-1 = c w^(n+m) c^-1`` (and ``w^-1``): True when done."""
-        assert self._lazy is not None and other._lazy is not None
+        if self._lazy is None or other._lazy is None:
+            return False
         conj, core, n = self._lazy
         conj2, core2, m = other._lazy
         if conj._key() != conj2._key():
