@@ -195,10 +195,13 @@ def open_executor(processes: int | None = None, dask_workers: int | None = None,
         with _connect(distributed, scheduler, connect_timeout) as client:
             yield client
         return
+    # workers' logs off (CRITICAL only): a task's failure reaches us through its future;
+    # what the workers log while the cluster closes after Ctrl-C (cancelled tasks, a lost
+    # heartbeat) is noise on the one-line contract (issue 13, item 14)
     with _workers_ignore_sigint():
         cluster = distributed.LocalCluster(n_workers=dask_workers, threads_per_worker=1,
                                            processes=True, dashboard_address=None,
-                                           silence_logs=logging.ERROR)
+                                           silence_logs=logging.CRITICAL)
     with cluster, distributed.Client(cluster) as client:
         yield client
 
