@@ -105,6 +105,9 @@ class LinkComplement(SegmentWords, SpaceBase):
         self._set("rejected", tuple(rejected))
         self._set("graph", graph)
         segs = diagram.segs
+        if not self.radius < segs.scale:    # 9e307 broke the tube index (fuzzer)
+            raise InvalidObstacleError(f"tube radius {self.radius} too large: not below the "
+                                       f"curves' size {segs.scale:.4g}")
         self._set("_tube", TubeIndex(segs.start, segs.end, radius))
         self._set("_cache", {})
         self._check_radius()
@@ -135,6 +138,10 @@ class LinkComplement(SegmentWords, SpaceBase):
             between strands at a crossing and between any two points of the curves more
             than ``pi * radius`` apart along them, at most 2% of the curve's size.
 
+        A split link (components falling into parts joined by no crossing) gets the free
+        product of the parts' Dehn presentations, in a projection where no part is seen
+        inside a region of another; a component without crossings is a free factor Z.
+
         Raises
         ------
         IrregularProjectionError
@@ -146,7 +153,16 @@ class LinkComplement(SegmentWords, SpaceBase):
         """
         if isinstance(components, np.ndarray) and components.ndim == 2:
             components = [components]
-        world = [np.asarray(c, dtype=float) for c in components]
+        if isinstance(components, (str, bytes, dict)) or not hasattr(components, "__iter__"):
+            raise InvalidObstacleError(f"components must be a sequence of (n, 3) arrays, got "
+                                       f"{type(components).__name__}")
+        world = []
+        for k, c in enumerate(components):
+            try:
+                world.append(np.asarray(c, dtype=float))
+            except (TypeError, ValueError):
+                raise InvalidObstacleError(f"component {k} must be an (n, 3) array of "
+                                           f"numbers, got {c!r:.80}") from None
         segment_table(world)  # validate shapes before trying directions
 
         def build(frame, d, origin):
@@ -204,7 +220,8 @@ class LinkComplement(SegmentWords, SpaceBase):
         if radius is not None:
             radius = _validated_radius(radius)
         if projection is not None:
-            directions = [np.asarray(projection, dtype=float)]
+            projection_frame(projection)   # a typed error for what is not a 3-vector
+            directions = [np.asarray(projection, dtype=float).reshape(3)]
         else:
             rng = np.random.default_rng(seed)
             directions = [np.array(_DEFAULT_DIRECTION)] + \
@@ -253,6 +270,15 @@ class LinkComplement(SegmentWords, SpaceBase):
         ends = np.linalg.norm(np.r_[a[own], b[own]] - p, axis=1)
         others = np.linalg.norm(np.delete(cr.point, c, axis=0) - p, axis=1)
         rho = 0.25 * min(dist.min(), ends.min(), others.min() if len(others) else np.inf)
+        # The loop passes under the over-strand and over the under-strand where it meets
+        # them in projection, rho away from the crossing: a strand climbing more than half
+        # the gap over rho would put the loop on its wrong side (issue 13, item 7). Size
+        # rho by the steeper strand's slope so each stays within a quarter of the gap.
+        dz = np.abs(segs.end[own, 2] - segs.start[own, 2])
+        slope = float(np.max(dz / np.linalg.norm(ab[own], axis=1)))
+        gap = cr.height_over[c] - cr.height_under[c]
+        if slope > 0:
+            rho = min(rho, 0.25 * gap / slope)
         angles = 0.3 + 2 * np.pi * np.arange(n + 1) / n
         h = 0.5 * (cr.height_over[c] + cr.height_under[c])
         loop = np.c_[p[0] + rho * np.cos(angles), p[1] + rho * np.sin(angles),
