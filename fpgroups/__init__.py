@@ -48,6 +48,9 @@ from .dehn import DehnSearch, DehnSolver, check_dehn, small_cancellation
 from .recognition import Recognition, RecognitionSearch, recognize
 # 6: the front door
 from .front_door import word_problem
+# 6: isomorphic or not, with proof (issue 16 part 7)
+from .non_isomorphism import NonIsomorphismCertificate, distinguish
+from .isomorphism_search import isomorphism
 
 try:
     __version__ = _version("fpgroups")
@@ -74,6 +77,8 @@ __all__ = [
     "DehnSolver", "check_dehn", "small_cancellation",
     # recognition, front door
     "recognize", "Recognition", "word_problem",
+    # isomorphic or not, with proof (issue 16 part 7)
+    "isomorphism", "NonIsomorphismCertificate", "distinguish",
     # the runners (fpgroups._runner.Runner: run_for, run_until, finished, stopped_by)
     "Runner", "OrderingRace", "DehnSearch", "RecognitionSearch",
 ]
