@@ -28,7 +28,7 @@ Examples
 >>> iso.verify().proven, P.format(iso.inverse("u"))
 (True, 'y x y')
 >>> str(fg.isomorphism(fg.examples.get("trefoil").presentation, Q.with_relators(["u^2 v^-5"])))
-'homomorphisms to S3: (12, 6) vs (12, 0)'
+'homomorphisms to S3: 12 (onto 6) vs 6 (onto 0)'
 
 References
 ----------
@@ -191,7 +191,8 @@ def _canonical(R: Presentation, deadline) -> tuple | None:
                               for c in cores}))
         if best is None or forms < best[0]:
             best = (forms, order, signs)
-    assert best is not None     # n! 2^n >= 1 relabellings
+    if best is None:    # unreachable: there is always at least one relabelling
+        return None
     return (n, best[0]), best[1], best[2]
 
 

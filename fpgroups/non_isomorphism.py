@@ -23,7 +23,7 @@ Examples
 >>> Z2, F2 = fg.examples.get("Z2").presentation, fg.examples.get("F2").presentation
 >>> cert = fg.distinguish(Z2, F2)      # both abelianize to Z^2: S3 tells them apart
 >>> str(cert)
-'homomorphisms to S3: (18, 0) vs (36, 18)'
+'homomorphisms to S3: 18 (onto 0) vs 36 (onto 18)'
 >>> cert.verify().proven
 True
 """
@@ -58,7 +58,9 @@ class NonIsomorphismCertificate:
     invariant : str
         The invariant that differs: one of :data:`INVARIANTS`' names.
     source_value, target_value
-        Its values on P and on Q (tuples, ints and strings: hashable and JSON-friendly).
+        Its values on P and on Q (tuples, ints and strings: hashable and JSON-friendly):
+        the abelian invariants as a tuple, ``(homomorphisms, epimorphisms)`` for the
+        counts, the normalized Alexander polynomial as text.
     method : str
         How the values were computed first (``verify`` uses a second method).
 
@@ -121,11 +123,11 @@ class NonIsomorphismCertificate:
         checks = []
         for side, P, claimed in (("source", self.source, self.source_value),
                                  ("target", self.target, self.target_value)):
-            name = f"{self.invariant} of the {side} is {_format(claimed)}"
+            name = f"{self.invariant} of the {side} is {_format(claimed, self.invariant)}"
             value = inv.recompute(P, seconds_left(deadline))
             if value != claimed:
                 raise VerificationError(f"{name}: refused, {inv.second_method} gives "
-                                        f"{_format(value)}", check=name)
+                                        f"{_format(value, self.invariant)}", check=name)
             checks.append(Check(name, "proven", inv.second_method))
         name = f"the {self.invariant} differ"
         if self.source_value == self.target_value:
@@ -142,7 +144,8 @@ class NonIsomorphismCertificate:
                 "target_value": _jsonable(self.target_value), "method": self.method}
 
     def __str__(self) -> str:
-        return f"{self.invariant}: {_format(self.source_value)} vs {_format(self.target_value)}"
+        return (f"{self.invariant}: {_format(self.source_value, self.invariant)} vs "
+                f"{_format(self.target_value, self.invariant)}")
 
 
 def distinguish(P: Presentation, Q: Presentation, *, max_seconds: float | None = None,
@@ -175,7 +178,7 @@ def distinguish(P: Presentation, Q: Presentation, *, max_seconds: float | None =
     >>> import fpgroups as fg
     >>> Q8, D8 = fg.examples.get("Q8").presentation, fg.examples.dihedral_group(4)
     >>> str(fg.distinguish(Q8, D8))
-    'homomorphisms to D8: (28, 0) vs (36, 8)'
+    'homomorphisms to D8: 28 (onto 0) vs 36 (onto 8)'
     """
     for side, R in (("P", P), ("Q", Q)):
         if not isinstance(R, Presentation):
@@ -382,7 +385,9 @@ _BY_NAME: dict[str, _Invariant] = {inv.name: inv for inv in _LIST}
 INVARIANTS: tuple[str, ...] = tuple(_BY_NAME)
 
 
-def _format(value) -> str:
+def _format(value, invariant: str = "") -> str:
+    if invariant.startswith("homomorphisms to") and isinstance(value, tuple) and len(value) == 2:
+        return f"{value[0]} (onto {value[1]})"
     return str(value)
 
 
