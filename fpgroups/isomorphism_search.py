@@ -45,7 +45,7 @@ import warnings
 from itertools import permutations, product
 
 from ._runner import deadline_after, past, seconds_left
-from .dehn.algorithm import DehnSolver
+from .dehn.algorithm import DehnReduction, DehnSolver
 from .errors import InvalidArgumentError, InvalidPresentationError
 from .homomorphism import Homomorphism, Isomorphism
 from .non_isomorphism import NonIsomorphismCertificate, distinguish
@@ -156,7 +156,7 @@ def _search(P, Q, deadline, depth, beam, max_nodes):
 
 
 def _share(deadline, parts: int) -> float | None:
-    """A ``1/parts`` share of the time left (None: no deadline)."""
+    """Return a ``1/parts`` share of the time left (None: no deadline)."""
     left = seconds_left(deadline)
     return None if left is None else left / parts
 
@@ -259,7 +259,7 @@ class _Tables:
 
 # -- relabellings whose relators are proven consequences -------------------------------------
 def _consequence_match(P1, to_p1, Q1, to_q1, deadline):
-    """An isomorphism ``P -> Q`` through a relabelling ``P1 -> Q1`` with explicit proofs."""
+    """Find an isomorphism ``P -> Q`` through a relabelling ``P1 -> Q1`` with explicit proofs."""
     n = P1.n_generators
     if n != Q1.n_generators or n > _MAX_CONSEQUENCE_GENERATORS:
         return None
@@ -299,12 +299,12 @@ def _relator_proofs(hom: Homomorphism, dehn: DehnSolver):
 
 
 def _prove_trivial(R: Presentation, w: Word, dehn: DehnSolver) -> Consequence | None:
-    """A proof that ``w`` is trivial in R: a conjugate of a relator, or Dehn's reduction."""
+    """Prove ``w`` trivial in R: a conjugate of a relator, or Dehn's reduction to 1."""
     proof = conjugacy_proof(R, w)
     if proof is not None:
         return proof
     traced = dehn.cyclic_reduce(w, trace=True)
-    if traced.output:
+    if not isinstance(traced, DehnReduction) or traced.output:
         return None
     proof = traced.proof.conjugate(traced.conjugator.inverse())
     return proof if proof.proves(R, w) else None
