@@ -15,6 +15,8 @@ invariant                               second method used by ``verify``
 ``homomorphisms to G`` (G = S3, D8,     brute force over all images of the generators
 Q8, A4, D10, D12, S4, A5)               (small cases), else the backtrack on ``P`` as given
 ``Alexander polynomial``                Fox calculus on ``P`` as given (not simplified)
+``low-index subgroups`` (index <= 4:    Sims' search on ``P`` as given (not simplified)
+(index, abelian invariants) per class)
 ======================================  ==============================================
 
 Examples
@@ -43,6 +45,9 @@ from .invariants.abelian import abelian_invariants, relation_matrix
 from .invariants.alexander import alexander_polynomial
 from .invariants.quotients import count_homomorphisms, permutation_group
 from .presentation import Presentation
+from .subgroups.low_index import low_index_subgroups
+from .subgroups.reidemeister_schreier import schreier_presentation
+from .tietze.simplification import simplify
 
 __all__ = ["NonIsomorphismCertificate", "distinguish", "INVARIANTS", "SMALL_GROUPS"]
 
@@ -368,6 +373,29 @@ def _generated(gens, identity) -> int:
     return len(seen)
 
 
+#: Largest index of the subgroups whose abelian invariants are compared.
+LOW_INDEX = 4
+
+
+def _low_index(simplify_first: bool):
+    def compute(P: Presentation, max_seconds: float | None) -> tuple:
+        deadline = deadline_after(max_seconds)
+        if simplify_first:
+            share = None if max_seconds is None else max_seconds / 5
+            P = simplify(P, max_seconds=share)[0]
+        classes = []
+        for H in low_index_subgroups(P, LOW_INDEX, max_seconds=seconds_left(deadline)):
+            if past(deadline):
+                raise budget_exceeded(f"the low-index invariant did not finish within "
+                                      f"max_seconds={max_seconds}", None,
+                                      f"max_seconds={max_seconds}")
+            sub = schreier_presentation(P, H.permutations)[0]
+            classes.append((H.index, tuple(abelian_invariants(
+                sub, max_seconds=seconds_left(deadline)))))
+        return tuple(sorted(classes))
+    return compute
+
+
 _LIST: list[_Invariant] = [
     _Invariant("abelian invariants", "Smith normal form (fpgroups.abelian_invariants)",
                "sympy invariant factors", _abelian, _abelian_by_sympy),
@@ -378,6 +406,11 @@ _LIST += [_Invariant(f"homomorphisms to {g}", "backtrack on the simplified prese
 _LIST.insert(2, _Invariant("Alexander polynomial", "Fox calculus on the simplified presentation",
                            "Fox calculus on the presentation as given", _alexander(True),
                            _alexander(False), _free_rank_one))
+
+_LIST.append(_Invariant(
+    f"low-index subgroups (index <= {LOW_INDEX}, with abelian invariants)",
+    "Sims' low-index search on the simplified presentation, Reidemeister-Schreier",
+    "the same search on the presentation as given", _low_index(True), _low_index(False)))
 
 _BY_NAME: dict[str, _Invariant] = {inv.name: inv for inv in _LIST}
 

@@ -33,7 +33,7 @@ LAYERS = {
     "words": 1, "_parsing": 1, "presentation": 1, "proofs": 1,
     "homomorphism": 2, "interop": 2, "examples": 2, "braids": 2,
     "tietze": 3, "solvers": 3,
-    "invariants": 4, "rewriting": 4, "dehn": 4,
+    "invariants": 4, "rewriting": 4, "dehn": 4, "subgroups": 4,
     "recognition": 5,
     "front_door": 6, "non_isomorphism": 6, "isomorphism_search": 6,
     "batch": 7, "cli": 7, "testing": 7, "__main__": 7, "": 7,  # "" = fpgroups/__init__

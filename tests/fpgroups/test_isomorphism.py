@@ -233,3 +233,14 @@ def test_cli_bad_input_exit_2_one_line(argv, match, capsys):
     assert main(argv) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and match in err[0]
+
+
+def test_low_index_subgroups_with_their_abelian_invariants_tell_knots_apart():
+    from fpgroups.non_isomorphism import LOW_INDEX
+
+    name = f"low-index subgroups (index <= {LOW_INDEX}, with abelian invariants)"
+    cert = fg.distinguish(pres("trefoil"), pres("figure_eight"), invariants=(name,))
+    assert cert.invariant == name
+    # index 2: the double branched covers, H1 = Z/3 x Z (trefoil) and Z/5 x Z (figure-eight)
+    assert (2, (3, 0)) in cert.source_value and (2, (5, 0)) in cert.target_value
+    assert cert.verify().proven
