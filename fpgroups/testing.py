@@ -50,12 +50,11 @@ except ModuleNotFoundError as e:  # only the optional third-party import is guar
 from . import examples
 from .front_door import word_problem
 from .homomorphism import Isomorphism
-from .invariants import abelian_invariants, count_homomorphisms
+from .isomorphism_search import isomorphism
+from .non_isomorphism import NonIsomorphismCertificate
 from .presentation import Presentation
 from .proofs import Consequence, Factor
-from .recognition import recognize
 from .tietze import moves as _moves
-from .tietze import simplify
 from .words import Word
 
 __all__ = ["words", "presentations", "random_presentations", "generator_names",
@@ -280,13 +279,13 @@ def trivial_words(draw, P: Presentation, max_factors: int = 4,
 
 # -- assertions ------------------------------------------------------------------------------
 def assert_isomorphic(P: Presentation, Q: Presentation, iso: Isomorphism | None = None, *,
-                      solver=None) -> Isomorphism:
+                      solver=None, max_seconds: float | None = 10.0) -> Isomorphism:
     """Assert that ``P`` and ``Q`` present isomorphic groups, on a verified isomorphism.
 
     With ``iso`` given, it must go from ``P`` to ``Q`` and verify (explicit proofs, free
     reduction, or the complete solver ``solver`` / the front door). Without it, the
-    isomorphism is searched: equal presentations, equal simplified presentations
-    (:func:`fpgroups.simplify`), or the same standard group (:func:`fpgroups.recognize`).
+    isomorphism is searched by :func:`fpgroups.isomorphism` (simplification to a common
+    form, recognition, Nielsen moves) within ``max_seconds``.
 
     Parameters
     ----------
@@ -294,6 +293,8 @@ def assert_isomorphic(P: Presentation, Q: Presentation, iso: Isomorphism | None 
     iso : Isomorphism, optional
     solver : callable or Solver, optional
         Passed to :meth:`Isomorphism.verify` for checks the proofs leave open.
+    max_seconds : float, optional
+        Budget of the search when no ``iso`` is given (default 10 s).
 
     Returns
     -------
@@ -304,9 +305,9 @@ def assert_isomorphic(P: Presentation, Q: Presentation, iso: Isomorphism | None 
     ------
     AssertionError
         When the given isomorphism does not verify, or none was found. The message says
-        whether the groups were *shown different* (an invariant differs: abelian
-        invariants, numbers of homomorphisms onto S3) or only *not shown isomorphic*
-        (then it lists what agrees and how far recognition got).
+        whether the groups were *shown different* (an invariant differs: the
+        :class:`~fpgroups.non_isomorphism.NonIsomorphismCertificate`) or only *not shown
+        isomorphic* (undecided within the budget).
 
     Examples
     --------
@@ -324,28 +325,17 @@ def assert_isomorphic(P: Presentation, Q: Presentation, iso: Isomorphism | None 
         return _check_given_isomorphism(P, Q, iso, solver)
     if P == Q:
         return _verified(_moves.relabel(P)[1], P, Q, "the identity", solver)
-    difference, agreed = _invariant_difference(P, Q)
-    if difference:
-        raise AssertionError(f"not isomorphic, shown by an invariant: {difference} "
+    result = isomorphism(P, Q, max_seconds=max_seconds)
+    if isinstance(result, NonIsomorphismCertificate):
+        raise AssertionError(f"not isomorphic, shown by an invariant: {result} "
                              f"(P = {P}, Q = {Q})")
-    (P1, to_p1), (Q1, to_q1) = simplify(P), simplify(Q)
-    if P1 == Q1:
-        return _verified(to_p1.then(to_q1.inverted()), P, Q, "simplification", solver)
-    rp, rq = recognize(P), recognize(Q)
-    if rp.recognized and rq.recognized and rp.standard == rq.standard:
-        return _verified(rp.iso.then(rq.iso.inverted()), P, Q, f"recognition as {rp.name}",
-                         solver)
-    if rp.recognized and rq.recognized:
-        seen = (f"recognized as different standard groups {rp.name!r} and {rq.name!r} "
-                "(no invariant computed here separates them)")
-    else:
-        seen = ("recognition: " + ", ".join(
-            f"{side} {'as ' + repr(r.name) if r.recognized else 'not recognized'}"
-            for side, r in (("P", rp), ("Q", rq))))
+    if result is not None:
+        return _verified(result, P, Q, "the isomorphism found", solver)
     raise AssertionError(
-        f"not shown isomorphic (undecided, not shown different): {P} and {Q}; "
-        f"{'; '.join(agreed)} agree; simplified to {P1} and {Q1}; {seen}. "
-        "Pass iso= an isomorphism P -> Q to check it")
+        f"not shown isomorphic (undecided, not shown different): {P} and {Q}; no invariant "
+        f"of fpgroups.distinguish separates them and fpgroups.isomorphism found no "
+        f"isomorphism within max_seconds={max_seconds}. Pass iso= an isomorphism P -> Q "
+        "to check it")
 
 
 def assert_same_element(P: Presentation, u, v, solver=None) -> str:
@@ -463,24 +453,6 @@ def _verified(iso: Isomorphism, P, Q, how: str, solver) -> Isomorphism:
     except VerificationError as e:
         raise AssertionError(f"{how} {P} -> {Q} does not verify: {e}") from None
     return iso
-
-
-def _invariant_difference(P: Presentation, Q: Presentation) -> tuple[str, list[str]]:
-    """Return the first invariant that differs (as text, '' if none).
-
-    With it come the names of the invariants that agree.
-    """
-    agreed: list[str] = []
-    ap, aq = abelian_invariants(P), abelian_invariants(Q)
-    if ap != aq:
-        return f"abelian invariants {ap} of P and {aq} of Q differ", agreed
-    agreed.append(f"abelian invariants {ap}")
-    if max(P.n_generators, Q.n_generators) <= 4:  # 6^n assignments each: cheap up to 4
-        cp, cq = count_homomorphisms(P, "S3").epis, count_homomorphisms(Q, "S3").epis
-        if cp != cq:
-            return f"P has {cp} epimorphisms onto S3 and Q has {cq}", agreed
-        agreed.append(f"epimorphisms onto S3 ({cp})")
-    return "", agreed
 
 
 def _solver_for(P: Presentation, solver):

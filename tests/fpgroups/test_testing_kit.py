@@ -154,20 +154,21 @@ def test_assert_isomorphic_rejects_a_wrong_isomorphism():
 
 def test_assert_isomorphic_says_when_an_invariant_separates():
     Z2, F2 = examples.get("Z2").presentation, examples.get("F2").presentation
-    with pytest.raises(AssertionError, match="shown by an invariant: .*epimorphisms onto S3"):
+    with pytest.raises(AssertionError, match="shown by an invariant: homomorphisms to S3"):
         fg_testing.assert_isomorphic(Z2, F2)
     with pytest.raises(AssertionError, match="shown by an invariant: abelian invariants"):
         fg_testing.assert_isomorphic(Z2, examples.get("F3").presentation)
 
 
 def test_assert_isomorphic_says_undecided_distinctly():
-    H = examples.get("heisenberg").presentation
-    K, _ = tietze.relabel(H, [2, 1, 3], [1, -1, 1])
+    # B4 and a copy in the generators s1 s2, s2, s3: found after seconds, not in 0.3 s
+    H = examples.get("B4").presentation
+    K = fg.Presentation.parse("<x, y, z | x x y^-1 = y x, y z y = z y z, x y^-1 z = z x y^-1>")
     with pytest.raises(AssertionError) as info:
-        fg_testing.assert_isomorphic(H, K)
+        fg_testing.assert_isomorphic(H, K, max_seconds=0.3)
     message = str(info.value)
     assert message.startswith("not shown isomorphic (undecided, not shown different)")
-    assert "abelian invariants (0, 0)" in message and "not recognized" in message
+    assert "max_seconds=0.3" in message
 
 
 # -- assert_same_element -----------------------------------------------------------------------
