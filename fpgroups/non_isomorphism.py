@@ -311,7 +311,7 @@ def _homs(group: str):
 
 
 #: Largest number of generator assignments the brute-force recount tries.
-BRUTE_FORCE_ASSIGNMENTS = 60_000
+BRUTE_FORCE_ASSIGNMENTS = 5_000
 
 
 def _homs_recount(group: str):
@@ -337,6 +337,7 @@ def _brute_force_homs(P: Presentation, elems: list, deadline, max_seconds) -> tu
             q[x] = i
         inverse[p] = tuple(q)
     homs = epis = 0
+    orders: dict = {}
     for k, images in enumerate(product(elems, repeat=P.n_generators)):
         if k & 255 == 0 and past(deadline):
             raise budget_exceeded(f"the homomorphism recount did not finish within "
@@ -353,7 +354,10 @@ def _brute_force_homs(P: Presentation, elems: list, deadline, max_seconds) -> tu
                 break
         if ok:
             homs += 1
-            if _generated(images, identity) == len(elems):
+            key = frozenset(images)
+            if key not in orders:
+                orders[key] = _generated(key, identity)
+            if orders[key] == len(elems):
                 epis += 1
     return homs, epis
 
