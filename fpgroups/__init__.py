@@ -44,6 +44,13 @@ from .invariants import abelian_invariants, alexander_polynomial, count_homomorp
 from .rewriting import (KnuthBendix, OrderingRace, RewritingSolver, RewritingSystem,
                         knuth_bendix, search_orderings)
 from .dehn import DehnSearch, DehnSolver, check_dehn, small_cancellation
+# 4: coset enumeration (Todd-Coxeter), orders, the finite solver (issue 16, parts 1-2)
+from .cosets import CosetCertificate, CosetEnumeration, CosetTable, enumerate_cosets
+from .errors import EnumerationBudgetError
+# 4: subgroups of finite index (issue 16 parts 3-4: low-index search, Reidemeister-Schreier)
+from .errors import InvalidPermutationActionError
+from .subgroups import (LowIndexSearch, Subgroup, SubgroupPresentation, count_subgroups,
+                        low_index_subgroups, subgroup_presentation)
 # 5: recognition
 from .recognition import Recognition, RecognitionSearch, recognize
 # 6: the front door
@@ -81,4 +88,10 @@ __all__ = [
     "isomorphism", "NonIsomorphismCertificate", "distinguish",
     # the runners (fpgroups._runner.Runner: run_for, run_until, finished, stopped_by)
     "Runner", "OrderingRace", "DehnSearch", "RecognitionSearch",
+    # coset enumeration, orders, the finite solver (issue 16, parts 1-2)
+    "CosetEnumeration", "CosetTable", "CosetCertificate", "enumerate_cosets",
+    "EnumerationBudgetError",
+    # subgroups of finite index (issue 16 parts 3-4: low-index search, Reidemeister-Schreier)
+    "InvalidPermutationActionError", "LowIndexSearch", "Subgroup", "SubgroupPresentation",
+    "count_subgroups", "low_index_subgroups", "subgroup_presentation",
 ]
