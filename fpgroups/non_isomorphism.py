@@ -15,6 +15,7 @@ invariant                               second method used by ``verify``
 ``homomorphisms to G`` (G = S3, D8,     brute force over all images of the generators
 Q8, A4, D10, D12, S4, A5)               (small cases), else the backtrack on ``P`` as given
 ``Alexander polynomial``                Fox calculus on ``P`` as given (not simplified)
+``order`` (H1 finite)                   Felsch coset enumeration alone (no Knuth-Bendix)
 ``low-index subgroups`` (index <= 4:    Sims' search on ``P`` as given (not simplified)
 (index, abelian invariants) per class)
 ======================================  ==============================================
@@ -40,6 +41,7 @@ from typing import Any
 from ._runner import budget_exceeded, deadline_after, past, seconds_left
 from .errors import BudgetExceededError, InvalidArgumentError, InvalidPresentationError, \
     VerificationError
+from .cosets import order
 from .homomorphism import Check, VerificationRecord
 from .invariants.abelian import abelian_invariants, relation_matrix
 from .invariants.alexander import alexander_polynomial
@@ -411,6 +413,25 @@ _LIST.insert(2, _Invariant("Alexander polynomial", "Fox calculus on the simplifi
                            "Fox calculus on the presentation as given", _alexander(True),
                            _alexander(False), _free_rank_one))
 
+def _order(knuth_bendix: bool, strategy: str):
+    def compute(P: Presentation, max_seconds: float | None):
+        n = order(P, max_seconds=max_seconds, knuth_bendix=knuth_bendix, strategy=strategy)
+        return n if isinstance(n, int) else "infinite"
+    return compute
+
+
+def _finite_abelianization(P: Presentation, cache: dict) -> bool:
+    # with H1 infinite both groups are infinite (their abelian invariants agree by now)
+    ab = cache.get((P, "abelian invariants"))
+    if not isinstance(ab, tuple):
+        ab = _abelian(P, None)
+    return 0 not in ab
+
+
+_LIST.append(_Invariant(
+    "order", "coset enumeration beside Knuth-Bendix (fpgroups.order)",
+    "Felsch coset enumeration alone", _order(True, "auto"), _order(False, "felsch"),
+    _finite_abelianization))
 _LIST.append(_Invariant(
     f"low-index subgroups (index <= {LOW_INDEX}, with abelian invariants)",
     "Sims' low-index search on the simplified presentation, Reidemeister-Schreier",

@@ -244,3 +244,12 @@ def test_low_index_subgroups_with_their_abelian_invariants_tell_knots_apart():
     # index 2: the double branched covers, H1 = Z/3 x Z (trefoil) and Z/5 x Z (figure-eight)
     assert (2, (3, 0)) in cert.source_value and (2, (5, 0)) in cert.target_value
     assert cert.verify().proven
+
+
+def test_order_tells_finite_groups_apart_where_counts_agree():
+    # the dihedral groups of orders 6 and 10: both abelianize to Z/2
+    S3 = pres("<a, b | a^2, b^2, (a b)^3>")
+    D10 = pres("<a, b | a^2, b^2, (a b)^5>")
+    cert = fg.distinguish(S3, D10, invariants=("abelian invariants", "order"))
+    assert cert.invariant == "order" and cert.values == (6, 10)
+    assert cert.verify().proven
