@@ -58,6 +58,7 @@ from .recognition import Recognition, RecognitionSearch, recognize
 from .front_door import word_problem
 # 6: isomorphic or not, with proof (issue 16 part 7)
 from .non_isomorphism import NonIsomorphismCertificate, distinguish
+from .finite_isomorphism import finite_isomorphism
 from .isomorphism_search import isomorphism
 
 try:
@@ -86,7 +87,7 @@ __all__ = [
     # recognition, front door
     "recognize", "Recognition", "word_problem",
     # isomorphic or not, with proof (issue 16 part 7)
-    "isomorphism", "NonIsomorphismCertificate", "distinguish",
+    "isomorphism", "NonIsomorphismCertificate", "distinguish", "finite_isomorphism",
     # the runners (fpgroups._runner.Runner: run_for, run_until, finished, stopped_by)
     "Runner", "OrderingRace", "DehnSearch", "RecognitionSearch",
     # coset enumeration, orders, the finite solver (issue 16, parts 1-2)

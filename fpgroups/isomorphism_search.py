@@ -3,7 +3,9 @@
 The isomorphism problem is undecidable, so the answer is one of three, each honest:
 
 - an :class:`~fpgroups.homomorphism.Isomorphism` ``P -> Q`` whose ``verify()`` passed
-  (built from Tietze moves with explicit proofs: no solver is trusted);
+  (built from Tietze moves with explicit proofs: no solver is trusted; or, between finite
+  groups of equal order, found in their regular representations and verified by their
+  complete :class:`~fpgroups.cosets.FiniteSolver`: ``verify(solver=fg.FiniteSolver.build)``);
 - a :class:`~fpgroups.non_isomorphism.NonIsomorphismCertificate`: an invariant of the group
   that differs, recomputed by a second method before it is returned;
 - None: neither was found within the budget.
@@ -17,7 +19,9 @@ recognize both as the same standard group (:func:`~fpgroups.recognition.recogniz
 ``iso_P`` followed by ``iso_Q^-1``); and last a meet-in-the-middle search over Nielsen
 moves (the changes of generators of recognition's beam search) from both sides, keyed by
 the canonical form. Between these, :func:`~fpgroups.non_isomorphism.distinguish` tries
-the invariants.
+the invariants, and when both groups are finite of the same order
+:func:`~fpgroups.finite_isomorphism.finite_isomorphism` searches their regular
+representations.
 
 Examples
 --------
@@ -47,6 +51,7 @@ from itertools import permutations, product
 from ._runner import deadline_after, past, seconds_left
 from .dehn.algorithm import DehnReduction, DehnSolver
 from .errors import InvalidArgumentError, InvalidPresentationError
+from .finite_isomorphism import finite_isomorphism
 from .homomorphism import Homomorphism, Isomorphism
 from .non_isomorphism import NonIsomorphismCertificate, distinguish
 from .presentation import Presentation
@@ -93,8 +98,10 @@ def isomorphism(P: Presentation, Q: Presentation, max_seconds: float | None = 10
     Returns
     -------
     Isomorphism, NonIsomorphismCertificate or None
-        A verified isomorphism ``P -> Q``; a verified certificate that they differ; or
-        None when neither was found (the groups may be isomorphic or not).
+        A verified isomorphism ``P -> Q`` (explicit proofs; between finite groups found
+        by their regular representations, proven by their finite solvers:
+        ``verify(solver=fg.FiniteSolver.build)``); a verified certificate that they
+        differ; or None when neither was found (the groups may be isomorphic or not).
 
     Raises
     ------
@@ -143,6 +150,11 @@ def _search(P, Q, deadline, depth, beam, max_nodes):
     found = _consequence_match(P1, to_p1, Q1, to_q1, deadline)
     if found is not None:
         return _verified(found)
+    ab = cache.get((P, "abelian invariants"))
+    if isinstance(ab, tuple) and 0 not in ab:       # H1 finite: perhaps a finite group
+        found = finite_isomorphism(P, Q, max_seconds=_share(deadline, 4))
+        if found is not None:       # verified by the finite solvers of both groups
+            return found
     rp = recognize(P, max_seconds=_share(deadline, 4))
     rq = recognize(Q, max_seconds=_share(deadline, 3))
     if rp.recognized and rq.recognized and rp.standard == rq.standard:

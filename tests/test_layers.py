@@ -35,7 +35,8 @@ LAYERS = {
     "tietze": 3, "solvers": 3,
     "invariants": 4, "rewriting": 4, "dehn": 4, "cosets": 4, "subgroups": 4,
     "recognition": 5,
-    "front_door": 6, "non_isomorphism": 6, "isomorphism_search": 6,
+    "front_door": 6, "non_isomorphism": 6, "finite_isomorphism": 6,
+    "isomorphism_search": 6,
     "batch": 7, "cli": 7, "testing": 7, "__main__": 7, "": 7,  # "" = fpgroups/__init__
 }
 

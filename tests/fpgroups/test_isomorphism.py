@@ -50,6 +50,33 @@ def test_isomorphic_pairs_give_a_verified_isomorphism(p, q):
     assert_verified_isomorphism(fg.isomorphism(P, Q, max_seconds=20), P, Q)
 
 
+@pytest.mark.parametrize("p, q", [
+    ("S4", "<a, b | a^4, b^2, (a b)^3>"),      # sympy's is_isomorphic says False
+    ("A5", "<x, y | x^3, y^5, (x y)^2>"),
+    ("Fib25", "<a | a^11>"),
+])
+def test_finite_groups_of_equal_order_are_matched_in_their_regular_representations(p, q):
+    from sympy.combinatorics.homomorphisms import is_isomorphic
+
+    P, Q = pres(p), pres(q)
+    iso = fg.isomorphism(P, Q, max_seconds=20)
+    assert isinstance(iso, fg.Isomorphism) and (iso.source, iso.target) == (P, Q)
+    record = iso.verify(solver=fg.FiniteSolver.build)
+    assert record.proven and "coset-enumeration" in record.methods()
+    if p == "S4":
+        assert is_isomorphic(P.to_sympy(), Q.to_sympy()) is False    # the peer is wrong
+
+
+def test_sympy_says_a5_is_a_trivial_group_and_we_prove_it_is_not():
+    from sympy.combinatorics.homomorphisms import is_isomorphic
+
+    P, Q = pres("A5"), pres("<a, b | a^2, b^3, (a b)^5, (a b a b^-1)^3>")   # order 1
+    assert is_isomorphic(P.to_sympy(), Q.to_sympy()) is True
+    cert = fg.isomorphism(P, Q)
+    assert isinstance(cert, fg.NonIsomorphismCertificate) and cert.verify().proven
+    assert fg.order(Q) == 1
+
+
 def test_equal_presentations_give_the_identity():
     P = pres("Q8")
     iso = fg.isomorphism(P, P)
@@ -204,6 +231,13 @@ def test_cli_not_isomorphic_json_is_the_certificate(capsys):
                                         tuple(data["source_value"]),
                                         tuple(data["target_value"]))
     assert cert.verify().proven       # what the JSON says can be checked again
+
+
+def test_cli_isomorphic_finite_groups(capsys):
+    assert main(["isomorphic", "S4", "<a, b | a^4, b^2, (a b)^3>", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["isomorphic"] is True and "proven" in data["verified"]
+    assert "unproven" not in data["verified"]
 
 
 def test_cli_not_isomorphic_text(capsys):

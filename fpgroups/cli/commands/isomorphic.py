@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from ...cosets import FiniteSolver
 from ...errors import InvalidArgumentError
 from ...homomorphism import Isomorphism
 from ...isomorphism_search import isomorphism
@@ -32,7 +33,9 @@ def run(args) -> int:
     result = isomorphism(P, Q, max_seconds=seconds)
     head = {"P": str(P), "Q": str(Q)}
     if isinstance(result, Isomorphism):
-        record = result.verify()
+        record = result.verify(strict=False)
+        if not record.proven:       # found in the regular representations of finite groups
+            record = result.verify(solver=FiniteSolver.build)
         data = {**head, "isomorphic": True,
                 "forward": dict(zip(P.generators, map(Q.format, result.forward.images),
                                     strict=True)),
