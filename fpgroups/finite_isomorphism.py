@@ -82,7 +82,7 @@ def finite_isomorphism(P: Presentation, Q: Presentation, *, max_seconds: float |
         raise InvalidArgumentError(f"max_order must be a positive integer, got {max_order!r}")
     deadline = deadline_after(max_seconds)
     try:
-        tables = [enumerate_cosets(R, (), max_cosets=max(64, 8 * max_order),
+        tables = [enumerate_cosets(R, (), max_cosets=max(1000, 20 * max_order),
                                    max_seconds=seconds_left(deadline)) for R in (P, Q)]
     except BudgetExceededError:
         return None

@@ -87,7 +87,9 @@ def isomorphism(P: Presentation, Q: Presentation, max_seconds: float | None = 10
     P, Q : Presentation
     max_seconds : float or None
         Wall-clock budget (default 10 s); the call ends within about 1.1 times it plus
-        0.2 s. None: bounded only by ``depth``, ``beam`` and ``max_nodes``.
+        0.2 s. None: no time bound (every stage ends, bounded by its own limits:
+        ``depth``, ``beam``, ``max_nodes``, the index of the low-index subgroups, the
+        number of cosets; but the invariants of a large presentation may take long).
     depth : int
         Nielsen moves made from each side in the last search.
     beam : int
