@@ -106,6 +106,19 @@ def test_a_random_tietze_chain_is_found_isomorphic(arg):
     assert_verified_isomorphism(result, P, Q)
 
 
+@settings(max_examples=6, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.sampled_from(["trefoil", "S3", "Q8", "klein_bottle", "modular", "D10"]).flatmap(
+    lambda n: st.tuples(st.just(n), kit.tietze_chains(examples.get(n).presentation,
+                                                      max_moves=4))))
+def test_no_invariant_separates_a_presentation_from_a_tietze_chain_of_it(arg):
+    name, (Q, _) = arg
+    P = examples.get(name).presentation
+    cache: dict = {}
+    assert fg.distinguish(P, Q, max_seconds=10, cache=cache) is None
+    computed = {inv for (R, inv), v in cache.items() if R == Q and isinstance(v, (int, tuple))}
+    assert "abelian invariants" in computed and "homomorphisms to S3" in computed
+
+
 # -- non-isomorphism ----------------------------------------------------------------------------
 @pytest.mark.parametrize("p, q, invariant", [
     ("Z2", "F2", "homomorphisms to S3"),        # equal abelian invariants (0, 0)
