@@ -8,17 +8,17 @@ values by a *second* method (another algorithm, or the same algorithm on the giv
 presentation instead of the simplified one), so a forged or mistaken certificate is
 refused.
 
-======================================  ==============================================
-invariant                               second method used by ``verify``
-======================================  ==============================================
-``abelian invariants``                  sympy's Smith normal form of the relation matrix
-``homomorphisms to G`` (G = S3, D8,     brute force over all images of the generators
-Q8, A4, D10, D12, S4, A5)               (small cases), else the backtrack on ``P`` as given
-``Alexander polynomial``                Fox calculus on ``P`` as given (not simplified)
-``order`` (H1 finite)                   Felsch coset enumeration alone (no Knuth-Bendix)
-``low-index subgroups`` (index <= 4:    Sims' search on ``P`` as given (not simplified)
-(index, abelian invariants) per class)
-======================================  ==============================================
+The invariants, in the order tried, each with the second method ``verify`` uses:
+
+- ``abelian invariants``: sympy's invariant factors of the relation matrix;
+- ``homomorphisms to G`` for G = S3, D8, Q8, A4, D10, D12, S4, A5 (the numbers of
+  homomorphisms and of epimorphisms): brute force over all images of the generators in
+  small cases, else the backtrack on the presentation as given (not simplified); the
+  ``Alexander polynomial`` (when H1 has free rank 1) comes right after S3: Fox calculus
+  on the presentation as given;
+- ``order`` (when H1 is finite): Felsch coset enumeration alone (no Knuth-Bendix);
+- ``low-index subgroups``: (index, abelian invariants) of every conjugacy class of
+  subgroups of index <= :data:`LOW_INDEX`, by Sims' search on the presentation as given.
 
 Examples
 --------
@@ -51,7 +51,8 @@ from .subgroups.low_index import low_index_subgroups
 from .subgroups.reidemeister_schreier import schreier_presentation
 from .tietze.simplification import simplify
 
-__all__ = ["NonIsomorphismCertificate", "distinguish", "INVARIANTS", "SMALL_GROUPS"]
+__all__ = ["NonIsomorphismCertificate", "distinguish", "INVARIANTS", "SMALL_GROUPS",
+           "LOW_INDEX"]
 
 
 @dataclass(frozen=True)
