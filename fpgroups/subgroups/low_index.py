@@ -43,10 +43,11 @@ Examples
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+import operator
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 
-from .._runner import Runner, budget_exceeded, check_on_budget
+from .._runner import Runner, budget_exceeded, check_on_budget, deadline_after
 from ..errors import InvalidArgumentError, InvalidPermutationActionError
 from ..presentation import Presentation
 from ..words import Word
@@ -91,6 +92,12 @@ def act(permutations: Sequence[Sequence[int]], coset: int, w: Word) -> int:
     return c
 
 
+def _is_sequence(x: object) -> bool:
+    """Return True for a list, tuple, range or numpy array; False for text or a mapping."""
+    return (not isinstance(x, (str, bytes, Mapping)) and hasattr(x, "__len__")
+            and hasattr(x, "__iter__"))
+
+
 def check_permutation_action(P: Presentation, permutations: object
                              ) -> tuple[tuple[int, ...], ...]:
     """Check that ``permutations`` is a transitive action of ``P``; return it as tuples.
@@ -116,25 +123,30 @@ def check_permutation_action(P: Presentation, permutations: object
     """
     if not isinstance(P, Presentation):
         raise InvalidArgumentError(f"need an fpgroups.Presentation, got {type(P).__name__}")
-    if isinstance(permutations, (str, bytes)) or not isinstance(permutations, Sequence):
+    if not _is_sequence(permutations):
         raise InvalidPermutationActionError(
             f"a permutation action is a sequence of one permutation per generator, got "
             f"{type(permutations).__name__}")
-    if len(permutations) != P.n_generators:
+    items: list = list(permutations)  # type: ignore[call-overload]
+    if len(items) != P.n_generators:
         raise InvalidPermutationActionError(
-            f"{len(permutations)} permutations given for {P.n_generators} generators "
+            f"{len(items)} permutations given for {P.n_generators} generators "
             f"({', '.join(P.generators) or 'none'})")
     perms: list[tuple[int, ...]] = []
     k = None
-    for g, p in zip(P.generators, permutations, strict=True):
-        if isinstance(p, (str, bytes)) or not isinstance(p, Sequence):
+    for g, p in zip(P.generators, items, strict=True):
+        if not _is_sequence(p):
             raise InvalidPermutationActionError(
                 f"the entry of generator {g!r} is a {type(p).__name__}, not a sequence of "
                 f"coset numbers")
-        t = tuple(p)
-        if not all(type(i) is int for i in t):
+        try:       # ints, or integers of other types (numpy); never bools
+            if any(isinstance(i, bool) for i in p):
+                raise TypeError
+            t = tuple(operator.index(i) for i in p)
+        except TypeError:
             raise InvalidPermutationActionError(
-                f"the entry of generator {g!r} holds something other than int coset numbers")
+                f"the entry of generator {g!r} holds something other than integer coset "
+                f"numbers") from None
         if k is None:
             k = len(t)
         if len(t) != k or sorted(t) != list(range(k)):
@@ -229,8 +241,8 @@ class Subgroup:
 
     Attributes
     ----------
-    presentation : Presentation
-        The group G.
+    group : Presentation
+        The group G (the subgroup's own presentation: :func:`subgroup_presentation`).
     permutations : tuple of tuple of int
         ``permutations[i][c]``: the coset ``c . g_(i+1)`` (right action on the cosets
         ``H w``); coset 0 is H itself.
@@ -249,7 +261,7 @@ class Subgroup:
     (2, True, True)
     """
 
-    presentation: Presentation
+    group: Presentation
     permutations: tuple[tuple[int, ...], ...]
     conjugates: int = 1
     generators: tuple[Word, ...] = field(default=(), compare=False)
@@ -281,7 +293,7 @@ class Subgroup:
 
     def contains(self, w: object) -> bool:
         """Return True when the word ``w`` of G lies in H (it fixes coset 0)."""
-        return act(self.permutations, 0, self.presentation.word(w)) == 0  # type: ignore[arg-type]
+        return act(self.permutations, 0, self.group.word(w)) == 0  # type: ignore[arg-type]
 
     def verify(self) -> bool:
         """Re-check the subgroup with code of its own; raise on failure, return True.
@@ -297,12 +309,12 @@ class Subgroup:
         InvalidPermutationActionError
             Naming the check that fails.
         """
-        perms = check_permutation_action(self.presentation, self.permutations)
+        perms = check_permutation_action(self.group, self.permutations)
         k = self.index
         for w in self.generators:
             if act(perms, 0, w) != 0:
                 raise InvalidPermutationActionError(
-                    f"generator {self.presentation.format(w)} does not fix coset 0")
+                    f"generator {self.group.format(w)} does not fix coset 0")
         # the cosets c with Stab(c) = H: those fixed by every generator of H
         same = [c for c in range(k) if all(act(perms, c, w) == c for w in self.generators)]
         if len(self.generators) == 0 and k > 1:
@@ -314,7 +326,7 @@ class Subgroup:
         return True
 
     def __repr__(self) -> str:
-        gens = ", ".join(self.presentation.format(w) for w in self.generators[:4])
+        gens = ", ".join(self.group.format(w) for w in self.generators[:4])
         more = ", ..." if len(self.generators) > 4 else ""
         return (f"<Subgroup of index {self.index}{' (normal)' if self.is_normal else ''} "
                 f"generated by {gens}{more}>")
@@ -395,7 +407,12 @@ class LowIndexSearch(Runner):
         # frames: [position, candidates (row offsets), next candidate, trail mark, ncos mark]
         self._stack: list[list] = []
         self._done = False
-        self._expand(0)
+        self._same = 1                       # automorphisms of the table last tested
+        if L == 0:        # the trivial group: its only subgroup is itself, of index 1
+            self.subgroups.append(Subgroup(P, (), 1, ()))
+            self._done = True
+        else:
+            self._expand(0)
 
     @property
     def finished(self) -> bool:
@@ -438,11 +455,16 @@ class LowIndexSearch(Runner):
         trail = self._trail
         L = self._L
         tried = 0
-        while stack and tried < _BATCH:
+        left = self._steps_left()
+        batch = _BATCH if left is None else max(1, min(_BATCH, left))
+        while stack and tried < batch:
             frame = stack[-1]
             pos, cands, i, mark, ncos = frame
-            if len(trail) > mark:
-                self._undo(mark)
+            while len(trail) > mark:           # undo to the frame's state
+                p = trail.pop()
+                e = T[p]
+                T[p] = -1
+                T[e + ((p % L) ^ 1)] = -1
             self._ncos = ncos
             if i == len(cands):
                 stack.pop()
@@ -456,8 +478,11 @@ class LowIndexSearch(Runner):
             x = pos % L
             T[d + (x ^ 1)] = pos - x
             trail.append(pos)
-            if self._deduce(pos) and self._canonical() >= 0:
-                self._expand(pos)
+            if self._deduce(pos):
+                same = self._canonical()
+                if same >= 0:
+                    self._same = same
+                    self._expand(pos)
         self.steps += tried
         if not stack:
             self._undo(0)
@@ -559,7 +584,7 @@ class LowIndexSearch(Runner):
         T = self._table
         L = self._L
         k = self._ncos
-        same = self._canonical()
+        same = self._same           # _canonical() of this (complete) table, just computed
         perms = tuple(tuple(T[c * L + 2 * g] // L for c in range(k)) for g in range(self._m))
         self.subgroups.append(Subgroup(self.presentation, perms, k // same,
                                        _schreier_generators(perms)))
@@ -601,6 +626,7 @@ def low_index_subgroups(P: Presentation, n: int, *, max_seconds: float | None = 
     [(1, True), (2, True), (3, False), (6, True)]
     """
     check_on_budget(on_budget)
+    deadline_after(max_seconds)          # refuses a negative, infinite or NaN budget
     search = LowIndexSearch(P, n)
     search.run_until(None, max_seconds, progress)
     found = _sorted(search.subgroups)
