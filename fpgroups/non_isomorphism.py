@@ -33,6 +33,7 @@ True
 
 from __future__ import annotations
 
+import sys
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from itertools import product
@@ -43,7 +44,7 @@ from .errors import BudgetExceededError, InvalidArgumentError, InvalidPresentati
     VerificationError
 from .cosets import order
 from .homomorphism import Check, VerificationRecord
-from .invariants.abelian import abelian_invariants, relation_matrix
+from .invariants.abelian import abelian_invariants, relation_matrix, smith_normal_form
 from .invariants.alexander import alexander_polynomial
 from .invariants.quotients import count_homomorphisms, permutation_group
 from .presentation import Presentation
@@ -133,10 +134,13 @@ class NonIsomorphismCertificate:
                                  ("target", self.target, self.target_value)):
             name = f"{self.invariant} of the {side} is {_format(claimed, self.invariant)}"
             value = inv.recompute(P, seconds_left(deadline))
+            method = inv.second_method
+            if isinstance(value, _Recomputed):
+                value, method = value.value, value.method
             if value != claimed:
-                raise VerificationError(f"{name}: refused, {inv.second_method} gives "
+                raise VerificationError(f"{name}: refused, {method} gives "
                                         f"{_format(value, self.invariant)}", check=name)
-            checks.append(Check(name, "proven", inv.second_method))
+            checks.append(Check(name, "proven", method))
         name = f"the {self.invariant} differ"
         if self.source_value == self.target_value:
             raise VerificationError(f"{name}: refused, both are {_format(self.source_value)}",
@@ -203,6 +207,8 @@ def distinguish(P: Presentation, Q: Presentation, *, max_seconds: float | None =
         inv = _BY_NAME[name]
         if past(deadline):
             return None
+        if inv.needs_sympy and not _sympy_affordable(seconds_left(deadline)):
+            continue
         share = None if deadline is None else (seconds_left(deadline) or 0.0) / 3
         values = []
         for R in (P, Q):
@@ -233,6 +239,24 @@ class _Invariant:
     compute: Callable[[Presentation, float | None], Any]
     recompute: Callable[[Presentation, float | None], Any]
     applies: Callable[[Presentation, dict], bool] = lambda P, cache: True
+    needs_sympy: bool = False
+
+
+@dataclass(frozen=True)
+class _Recomputed:
+    """A recomputed value with the method that gave it (when a recount chooses one)."""
+
+    value: Any
+    method: str
+
+
+#: Seconds that importing sympy may take on first use (about 1-2 s on this machine): a
+#: computation that needs sympy is skipped when less than this is left and it is not loaded.
+SYMPY_IMPORT_SECONDS = 3.0
+
+
+def _sympy_affordable(seconds: float | None) -> bool:
+    return seconds is None or seconds >= SYMPY_IMPORT_SECONDS or "sympy" in sys.modules
 
 
 def _attempt(inv: _Invariant, R: Presentation, seconds: float | None, cache: dict):
@@ -244,18 +268,48 @@ def _attempt(inv: _Invariant, R: Presentation, seconds: float | None, cache: dic
         return _SKIPPED
 
 
-def _abelian_by_sympy(P: Presentation, max_seconds: float | None) -> tuple:
+def _abelian_recount(P: Presentation, max_seconds: float | None) -> _Recomputed:
+    """Abelian invariants by sympy, or (sympy unloaded, little time) our Smith form of M^T."""
+    if _sympy_affordable(max_seconds):
+        return _Recomputed(_abelian_by_sympy(P), "sympy invariant factors")
+    M = relation_matrix(P)
+    n = P.n_generators
+    transposed = [[M[i][j] for i in range(len(M))] for j in range(n)] if M else []
+    factors = smith_normal_form(transposed, max_seconds=max_seconds) if transposed else []
+    return _Recomputed(_primary(factors, n), "Smith normal form of the transposed matrix")
+
+
+def _primary(factors, n: int) -> tuple:
+    """Invariant factors ``d1 | d2 | ...`` of an ``n``-column matrix as abelian invariants."""
+    from math import isqrt
+
+    nonzero = [abs(int(d)) for d in factors if d]
+    torsion = []
+    for d in nonzero:
+        p = 2
+        while d > 1 and p <= isqrt(d):
+            if d % p == 0:
+                q = 1
+                while d % p == 0:
+                    d //= p
+                    q *= p
+                torsion.append(q)
+            p += 1
+        if d > 1:
+            torsion.append(d)
+    return tuple(sorted(torsion)) + (0,) * (n - len(nonzero))
+
+
+def _abelian_by_sympy(P: Presentation) -> tuple:
     """Abelian invariants from sympy's invariant factors (independent of our Smith form)."""
-    from sympy import Matrix, ZZ, factorint
+    from sympy import Matrix, ZZ
     from sympy.matrices.normalforms import invariant_factors
 
     n = P.n_generators
     rows = [row for row in relation_matrix(P) if any(row)]
     factors = [int(d) for d in invariant_factors(Matrix(rows), domain=ZZ)] if rows and n \
         else []
-    nonzero = [abs(d) for d in factors if d]
-    torsion = sorted(p ** e for d in nonzero if d > 1 for p, e in factorint(d).items())
-    return tuple(torsion) + (0,) * (n - len(nonzero))
+    return _primary(factors, n)
 
 
 def _abelian(P: Presentation, max_seconds: float | None) -> tuple:
@@ -405,14 +459,14 @@ def _low_index(simplify_first: bool):
 
 _LIST: list[_Invariant] = [
     _Invariant("abelian invariants", "Smith normal form (fpgroups.abelian_invariants)",
-               "sympy invariant factors", _abelian, _abelian_by_sympy),
+               "sympy invariant factors", _abelian, _abelian_recount),
 ]
 _LIST += [_Invariant(f"homomorphisms to {g}", "backtrack on the simplified presentation "
                      "(fpgroups.count_homomorphisms)", "brute force or backtrack on the "
                      "presentation as given", _homs(g), _homs_recount(g)) for g in SMALL_GROUPS]
 _LIST.insert(2, _Invariant("Alexander polynomial", "Fox calculus on the simplified presentation",
                            "Fox calculus on the presentation as given", _alexander(True),
-                           _alexander(False), _free_rank_one))
+                           _alexander(False), _free_rank_one, needs_sympy=True))
 
 def _order(knuth_bendix: bool, strategy: str):
     def compute(P: Presentation, max_seconds: float | None):

@@ -189,7 +189,20 @@ def test_the_second_methods_agree_with_the_first_on_the_catalogue():
         P = pres(name)
         for inv in ("abelian invariants", "homomorphisms to S3", "homomorphisms to D8"):
             spec = _BY_NAME[inv]
-            assert spec.compute(P, None) == spec.recompute(P, None), (name, inv)
+            again = spec.recompute(P, None)
+            again = getattr(again, "value", again)
+            assert spec.compute(P, None) == again, (name, inv)
+    # the fallback without sympy: our Smith form of the transposed matrix
+    from fpgroups.non_isomorphism import _abelian_recount
+    import sys
+    saved = sys.modules.pop("sympy")
+    try:
+        for name in ["Z2", "S3", "Q8", "klein_bottle", "modular", "ZxZ2", "Fib25"]:
+            again = _abelian_recount(pres(name), 0.5)
+            assert again.method == "Smith normal form of the transposed matrix"
+            assert again.value == fg.abelian_invariants(pres(name)), name
+    finally:
+        sys.modules["sympy"] = saved
 
 
 # -- bad input and budgets ----------------------------------------------------------------------

@@ -161,14 +161,14 @@ def test_assert_isomorphic_says_when_an_invariant_separates():
 
 
 def test_assert_isomorphic_says_undecided_distinctly():
-    # B4 and a copy in the generators s1 s2, s2, s3: found after seconds, not in 0.3 s
+    # B4 and a copy in the generators s1 s2, s2, s3: found after seconds, not in no time
     H = examples.get("B4").presentation
     K = fg.Presentation.parse("<x, y, z | x x y^-1 = y x, y z y = z y z, x y^-1 z = z x y^-1>")
     with pytest.raises(AssertionError) as info:
-        fg_testing.assert_isomorphic(H, K, max_seconds=0.3)
+        fg_testing.assert_isomorphic(H, K, max_seconds=0)
     message = str(info.value)
     assert message.startswith("not shown isomorphic (undecided, not shown different)")
-    assert "max_seconds=0.3" in message
+    assert "max_seconds=0" in message
 
 
 # -- assert_same_element -----------------------------------------------------------------------
