@@ -39,7 +39,7 @@ from ..invariants import abelian_invariants
 from ..presentation import Presentation
 from ..rewriting import KnuthBendix, RewritingSystem
 from ..words import Word, prefix_function
-from .enumeration import MAX_COSETS, CosetEnumeration
+from .enumeration import CosetEnumeration
 from .table import CosetTable, column_of
 
 __all__ = ["order", "power_relator", "permutation_order"]
@@ -94,7 +94,7 @@ def permutation_order(table: CosetTable, word: Word) -> int:
     return result
 
 
-def order(P: Presentation, *, max_seconds: float | None = 10.0, max_cosets: int = MAX_COSETS,
+def order(P: Presentation, *, max_seconds: float | None = 10.0, max_cosets: int | None = None,
           knuth_bendix: bool = True, strategy: str = "auto",
           progress: Callable[[CosetEnumeration], None] | None = None) -> int | float:
     """Return the order of the group P, proven (an int, or ``math.inf``).
@@ -104,8 +104,8 @@ def order(P: Presentation, *, max_seconds: float | None = 10.0, max_cosets: int 
     P : Presentation
     max_seconds : float or None, default 10
         Wall-clock budget (None: until an enumeration finishes or ``max_cosets`` stops them).
-    max_cosets : int
-        Most rows of each coset table.
+    max_cosets : int, optional
+        Most rows of each coset table (default: that of :class:`CosetEnumeration`).
     knuth_bendix : bool
         Run Knuth–Bendix completion (shortlex) beside the enumeration (default True).
     strategy : {'auto', 'hlt', 'felsch'}
@@ -141,7 +141,8 @@ def order(P: Presentation, *, max_seconds: float | None = 10.0, max_cosets: int 
     first = CosetEnumeration(P, [power[0]] if power else [], strategy=strategy,
                              max_cosets=max_cosets)
     current = first
-    kb = KnuthBendix(P) if knuth_bendix else None
+    kb: KnuthBendix | None = None    # built after the first turn: small groups need none
+    first_turn = True
     while True:
         left = seconds_left(deadline)
         if left is not None and left <= 0:
@@ -163,6 +164,9 @@ def order(P: Presentation, *, max_seconds: float | None = 10.0, max_cosets: int 
                     current = CosetEnumeration(P, [], strategy=strategy, max_cosets=max_cosets)
                 else:
                     current = None
+        if first_turn:
+            first_turn = False
+            kb = KnuthBendix(P) if knuth_bendix else None
         if kb is not None:
             left = seconds_left(deadline)
             kb.run_for(KB_TURN if left is None else min(KB_TURN, left))
@@ -171,11 +175,12 @@ def order(P: Presentation, *, max_seconds: float | None = 10.0, max_cosets: int 
                     size = RewritingSystem.from_runner(kb).size()
                     return size if size == math.inf else int(size)
                 kb = None
-        if current is None and kb is None:
+        if current is None and kb is None and not first_turn:
             break
     runner = current or first
-    why = (f"max_seconds={max_seconds}" if (seconds_left(deadline) or 1) <= 0
-           else f"max_cosets={max_cosets}")
+    left = seconds_left(deadline)
+    why = (f"max_seconds={max_seconds}" if left is not None and left <= 0
+           else f"max_cosets={runner.max_cosets}")
     raise EnumerationBudgetError(
         f"the order was not found within {why}: coset enumeration "
         f"({runner.active} cosets alive) and Knuth-Bendix did not finish", runner, why)

@@ -24,7 +24,7 @@ from ..errors import SolverError
 from ..presentation import Presentation
 from ..solvers import Solver
 from ..words import Word
-from .enumeration import MAX_COSETS, enumerate_cosets
+from .enumeration import enumerate_cosets
 from .table import CosetTable
 
 __all__ = ["FiniteSolver"]
@@ -59,14 +59,12 @@ class FiniteSolver(Solver):
         if not table.enumerated:
             raise SolverError("FiniteSolver needs a table from enumerate_cosets: a table built "
                               "by hand proves only that the index is at least its size")
-        table.verify()
-        super().__init__(table.presentation)
+        super().__init__(table.presentation)   # the table was verified when it was built
         self.table = table
-        self._words = table.transversal()
 
     @classmethod
     def build(cls, P: Presentation, *, max_seconds: float | None = None,
-              max_cosets: int = MAX_COSETS, strategy: str = "auto") -> FiniteSolver:
+              max_cosets: int | None = None, strategy: str = "auto") -> FiniteSolver:
         """Enumerate the elements of P and return the solver (EnumerationBudgetError if stopped)."""
         return cls(enumerate_cosets(P, (), strategy=strategy, max_cosets=max_cosets,
                                     max_seconds=max_seconds))
@@ -88,4 +86,4 @@ class FiniteSolver(Solver):
                 "certificate": self.table.certificate}
 
     def _reduce(self, word: Word) -> Word:
-        return self._words[self.table.coset_of(word)]
+        return self.table.transversal()[self.table.coset_of(word)]   # cached by the table
