@@ -71,6 +71,10 @@ from .solvers import BraidSolver
 from .recognition import recognize_braid_group
 # robots keyed by braids (issue 14 part 3; layer 4): explicit proofs by relator substitutions
 from .dehn import search_proof
+# 6: isomorphic or not, with proof (issue 16 part 7)
+from .non_isomorphism import NonIsomorphismCertificate, distinguish
+from .finite_isomorphism import finite_isomorphism
+from .isomorphism_search import isomorphism
 
 try:
     __version__ = _version("fpgroups")
@@ -97,6 +101,8 @@ __all__ = [
     "DehnSolver", "check_dehn", "small_cancellation",
     # recognition, front door
     "recognize", "Recognition", "word_problem",
+    # isomorphic or not, with proof (issue 16 part 7)
+    "isomorphism", "NonIsomorphismCertificate", "distinguish", "finite_isomorphism",
     # the runners (fpgroups._runner.Runner: run_for, run_until, finished, stopped_by)
     "Runner", "OrderingRace", "DehnSearch", "RecognitionSearch",
     # permutation groups and naming finite groups (issue 16, parts 5-6)
