@@ -360,8 +360,9 @@ def _knuth_bendix_method(P: Presentation, budget: float = 2.0, processes: int = 
 #: the same presentation gets the same answer on every run unless the clock stops it first).
 COSETS_PER_SECOND = 50_000
 
-#: Share of the budget the coset enumeration may take (before Knuth-Bendix).
-COSET_SHARE = 0.25
+#: Share of the budget the coset enumeration may take (before Knuth-Bendix), for relators of
+#: at most :data:`COSET_SHARE_LETTERS` letters in all (in proportion beyond).
+COSET_SHARE, COSET_SHARE_LETTERS = 0.25, 200
 
 
 def _coset_enumeration_method(P: Presentation, budget: float = 2.0, **options
@@ -372,7 +373,10 @@ def _coset_enumeration_method(P: Presentation, budget: float = 2.0, **options
     Q, iso = simple if simple is not None else (P, None)
     if Q.total_length() >= P.total_length():
         Q, iso = P, None    # Todd-Coxeter is faster on short relators than on few generators
-    end = shared.left() - COSET_SHARE * budget     # what is left when the share is spent
+    # the share shrinks with the relators' length, which every coset pays for (the
+    # order-480 group with relators of 120 letters: HLT defines 14 million cosets)
+    share = COSET_SHARE * min(1.0, COSET_SHARE_LETTERS / max(1, Q.total_length()))
+    end = shared.left() - share * budget     # what is left when the share is spent
     try:
         invariants = abelian_invariants(Q, max_seconds=max(0.0, shared.left() - end))
     except BudgetExceededError:
@@ -386,8 +390,7 @@ def _coset_enumeration_method(P: Presentation, budget: float = 2.0, **options
         return None
     try:
         table = enumerate_cosets(Q, max_seconds=seconds,
-                                 max_cosets=max(1000, int(COSETS_PER_SECOND * COSET_SHARE
-                                                          * budget)))
+                                 max_cosets=max(1000, int(COSETS_PER_SECOND * share * budget)))
     except EnumerationBudgetError:
         return None
     inner = FiniteSolver(table)

@@ -144,26 +144,27 @@ class CosetEnumeration(Runner):
         self.max_cosets = max_cosets
         ncols = 2 * presentation.n_generators
         self._ncols = ncols
-        self._inv = [x ^ 1 for x in range(ncols)]
+        # a generator with a relator x^2 is an involution: its inverse's column is its own
+        # (ACE does the same), so the relator x^2 holds by construction and is dropped
+        invol = {abs(r[0]) for r in (rel.cyclically_reduce() for rel in presentation.relators)
+                 if len(r) == 2 and r[0] == r[1]}
+        self._inv = [x if x // 2 + 1 in invol else x ^ 1 for x in range(ncols)]
+        self._shadows = [2 * i - 1 for i in sorted(invol)]    # columns filled at the end
+        self._active = [x for x in range(ncols) if x not in self._shadows]
+
+        def columns(w: Word) -> tuple[int, ...]:
+            return tuple(self._inv[x - 1] if x // 2 + 1 in invol and x % 2 else x
+                         for x in map(column_of, w))
         rels: list[tuple[int, ...]] = []
         for rel in presentation.relators:
             core = rel.cyclically_reduce()
-            if core:
-                rels.append(tuple(column_of(x) for x in core))
+            if core and not (len(core) == 2 and core[0] == core[1] and abs(core[0]) in invol):
+                rels.append(columns(core))
         rels.sort(key=len)
-        self._subs = [tuple(column_of(x) for x in w) for w in words if w]
+        self._subs = [columns(w) for w in words if w]
         self._cols: list[list[int]] = [[] for _ in range(ncols)]
-        rot: list[list[tuple[int, ...]]] = [[] for _ in range(ncols)]
-        seen: set[tuple[int, ...]] = set()
-        for r in rels:
-            rinv = tuple(self._inv[x] for x in reversed(r))
-            for s in (r, rinv):
-                for k in range(len(s)):
-                    t = s[k:] + s[:k]
-                    if t not in seen:
-                        seen.add(t)
-                        rot[t[0]].append(t)
-        self._rot = [[self._trace(t) for t in ts] for ts in rot]
+        self._rel_columns = rels
+        self._rot_cache: list[list[tuple]] | None = None     # built when Felsch first needs it
         self._rels = [self._trace(r) for r in rels]
         # cosets per step: about 20,000 letters traced, so the clock is read often enough
         # to keep a budget within a few milliseconds whatever the relators' length
@@ -285,10 +286,30 @@ class CosetEnumeration(Runner):
             self._dropped = True
 
     # -- scanning --------------------------------------------------------------------
+    def _rotations(self) -> list[list[tuple]]:
+        """Return, per column, the traces of the relators' cyclic conjugates starting there.
+
+        Built on first use (Felsch only): quadratic in the relators' lengths, which on
+        relators of a few hundred letters costs a good part of a small budget.
+        """
+        if self._rot_cache is None:
+            rot: list[list[tuple]] = [[] for _ in range(self._ncols)]
+            seen: set[tuple[int, ...]] = set()
+            for r in self._rel_columns:
+                rinv = tuple(self._inv[x] for x in reversed(r))
+                for w in (r, rinv):
+                    for k in range(len(w)):
+                        t = w[k:] + w[:k]
+                        if t not in seen:
+                            seen.add(t)
+                            rot[t[0]].append(self._trace(t))
+            self._rot_cache = rot
+        return self._rot_cache
+
     def _trace(self, r: tuple[int, ...]) -> tuple:
         """Return ``(r, forward columns, backward columns)``: the lists a scan indexes."""
         cols = self._cols
-        return (r, [cols[x] for x in r], [cols[x ^ 1] for x in r])
+        return (r, [cols[x] for x in r], [cols[self._inv[x]] for x in r])
 
     def _scan_fill(self, c: int, tr: tuple) -> None:
         """Trace a relator at c forwards and backwards, defining cosets until it closes (HLT)."""
@@ -386,12 +407,12 @@ class CosetEnumeration(Runner):
         rep = self._rep
         merge = self._merge
         felsch = self.strategy == "felsch"
-        ncols = self._ncols
+        active = self._active
         while self._qpos < len(queue):
             if self._qpos & 1023 == 1023:
                 self._check_budget()    # between items: the queue resumes on the next run
             e = queue[self._qpos]
-            for x in range(ncols):
+            for x in active:
                 colx = cols[x]
                 f = colx[e]
                 if f >= 0:
@@ -418,7 +439,7 @@ class CosetEnumeration(Runner):
         cols = self._cols
         rels = self._rels
         scan = self._scan_fill
-        ncols = self._ncols
+        active = self._active
         done = 0
         if self._auto and self.defined > AUTO_SWITCH:
             self._lookahead("switch")
@@ -434,7 +455,7 @@ class CosetEnumeration(Runner):
                     if p[c] != c:
                         break
                 else:
-                    for x in range(ncols):
+                    for x in active:
                         if cols[x][c] < 0:
                             self._define(c, x)
             self._c = c + 1
@@ -539,12 +560,12 @@ class CosetEnumeration(Runner):
     def _first_hole(self) -> tuple[int, int] | None:
         cols = self._cols
         p = self._p
-        ncols = self._ncols
+        active = self._active
         c = self._c
         n = self._n
         while c < n:
             if p[c] == c:
-                for x in range(ncols):
+                for x in active:
                     if cols[x][c] < 0:
                         self._c = c
                         return c, x
@@ -564,10 +585,12 @@ class CosetEnumeration(Runner):
 
     def _drain_deductions(self) -> None:
         stack = self._deductions
+        if not stack:
+            return
         p = self._p
         cols = self._cols
         inv = self._inv
-        rot = self._rot
+        rot = self._rotations()
         scan = self._scan_deduce
         count = 0
         while stack:
@@ -599,7 +622,9 @@ class CosetEnumeration(Runner):
             self._process_queue()
         self._compact()
         n = self._n
-        table = np.array([col[:n] for col in self._cols], dtype=np.int64).T.copy()
+        cols = self._cols
+        table = np.array([cols[self._inv[x]][:n] if x in self._shadows else cols[x][:n]
+                          for x in range(self._ncols)], dtype=np.int64).T.copy()
         if (table < 0).any():
             self._c = 0     # cannot be complete after a coincidence: fill the holes again
             self._phase = "main"
