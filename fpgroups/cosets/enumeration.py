@@ -623,7 +623,7 @@ class CosetEnumeration(Runner):
         self._compact()
         n = self._n
         cols = self._cols
-        table = np.array([cols[self._inv[x]][:n] if x in self._shadows else cols[x][:n]
+        table = np.array([cols[x - 1][:n] if x in self._shadows else cols[x][:n]
                           for x in range(self._ncols)], dtype=np.int64).T.copy()
         if (table < 0).any():
             self._c = 0     # cannot be complete after a coincidence: fill the holes again
