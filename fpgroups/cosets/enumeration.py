@@ -68,7 +68,7 @@ MAX_ENTRIES = 16_000_000
 STRATEGIES = ("auto", "hlt", "felsch")
 
 #: Cosets HLT may define under ``strategy='auto'`` before the run goes on with Felsch.
-AUTO_SWITCH = 20_000
+AUTO_SWITCH = 4_000
 
 #: Most deductions kept waiting in Felsch's stack; beyond it they are dropped and a full
 #: scan of the table before the end finds what they would have (ACE's ``dsiz``).
