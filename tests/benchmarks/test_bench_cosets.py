@@ -126,7 +126,7 @@ import resource, sys
 import fpgroups as fg
 from fpgroups.cosets import CosetEnumeration
 P = fg.Presentation.parse("<a, b | a^2, b^3, (a b)^11, [a, b]^6, (a b a b a b^-1)^6>")
-E = CosetEnumeration(P, ["a b"], strategy="hlt")
+E = CosetEnumeration(P, ["a"], strategy="hlt")
 E.run(max_seconds=600)
 print(E.result().index, E.defined, E.max_active,
       resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)
@@ -134,7 +134,7 @@ print(E.result().index, E.defined, E.max_active,
 
 
 def test_bench_a_million_cosets_within_2_gib(benchmark):
-    """HLT on M12 over <a b> defines over 10^6 cosets (780,000 alive at once): peak RSS."""
+    """HLT on M12 over <a> (index 47,520) has over 10^6 cosets alive at once: peak RSS."""
     def run():
         out = subprocess.run([sys.executable, "-c", _MILLION], capture_output=True, text=True,
                              check=True, timeout=900)
@@ -142,7 +142,7 @@ def test_bench_a_million_cosets_within_2_gib(benchmark):
     start = time.perf_counter()
     index, defined, peak, rss_kib = benchmark.pedantic(run, rounds=1, iterations=1)
     elapsed = time.perf_counter() - start
-    assert index == 8640 and defined >= 10**6
+    assert index == 47520 and defined >= 10**6 and peak >= 10**6
     assert rss_kib * 1024 < 2 * 2**30, f"peak RSS {rss_kib / 2**20:.2f} GiB"
     print(f"\n{defined:,} cosets defined, {peak:,} alive at the peak, in {elapsed:.1f} s; "
           f"peak RSS {rss_kib / 2**10:.0f} MiB (limit 2048 MiB; "
