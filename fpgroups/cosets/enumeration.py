@@ -625,6 +625,8 @@ class CosetEnumeration(Runner):
         cols = self._cols
         table = np.array([cols[x - 1][:n] if x in self._shadows else cols[x][:n]
                           for x in range(self._ncols)], dtype=np.int64).T.copy()
+        if not self._ncols:     # no generators: one coset, a table of shape (1, 0)
+            table = np.zeros((n, 0), dtype=np.int64)
         if (table < 0).any():
             self._c = 0     # cannot be complete after a coincidence: fill the holes again
             self._phase = "main"

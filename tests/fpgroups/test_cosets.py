@@ -278,3 +278,15 @@ def test_front_door_keeps_its_budget_on_finite_groups(which):
     for r in P.relators:
         assert s.is_identity(r) is True
     assert s.complete in (True, None) and s.is_identity("a") is not True
+
+
+@pytest.mark.parametrize("text", ["<a | a>", "<a, b | a, b a^2>", "<|>"])
+def test_trivial_groups_that_simplify_to_no_generators_get_a_solver(text):
+    # the front door enumerates on the simplified presentation, which has no generators
+    # here: the table is (1, 0) and the solver complete (it raised VerificationError)
+    P = fg.Presentation.parse(text)
+    assert fg.enumerate_cosets(P).index == 1
+    s = fg.word_problem(P, cache=False)
+    assert s.complete is True
+    for g in P.generators:
+        assert s.is_identity(g) is True
