@@ -25,7 +25,9 @@ Presented Groups*, ch. 5, Prop. 5.1.3 and §5.2):
 Together: ``[G : H] = n`` exactly, and the rows are the cosets of H with G's action on them
 (for H = 1, the regular representation). The lower bound is re-checked independently of the
 enumeration each time a table is built; the upper bound is the soundness of the
-enumeration's rules, whose record (cosets defined, coincidences) the certificate carries.
+enumeration's rules, whose record (cosets defined, coincidences) the certificate carries,
+and :meth:`CosetTable.prove_upper_bound` re-proves it from the finished table alone where
+its deduction closure reaches every edge (:mod:`fpgroups.cosets.upper_bound`).
 
 Examples
 --------
@@ -48,6 +50,7 @@ import numpy as np
 from ..errors import InvalidArgumentError, VerificationError
 from ..presentation import Presentation, WordInput
 from ..words import Word
+from .upper_bound import prove_upper_bound
 
 __all__ = ["CosetTable", "CosetCertificate", "verify_table", "column_of"]
 
@@ -269,6 +272,31 @@ class CosetTable:
         """Re-check the table (:func:`verify_table`); raise VerificationError if it fails."""
         verify_table(self.table, self.presentation.n_generators, self.presentation.relators,
                      self.subgroup)
+
+    def prove_upper_bound(self, max_seconds: float | None = None) -> bool | None:
+        """Re-prove ``index <= n`` from the table alone (the deduction closure).
+
+        :func:`~fpgroups.cosets.upper_bound.prove_upper_bound` shows every Schreier
+        generator of the stabilizer of coset 0 lies in H, by code that shares nothing with
+        the enumeration; with :meth:`verify` (index >= n) the index is then proven twice
+        over. True: proven; False: the closure did not reach every edge (the bound then
+        rests on the enumeration's soundness, and for a table built by hand is unproven);
+        None: out of budget. The answer is cached.
+
+        Examples
+        --------
+        >>> import fpgroups as fg
+        >>> fg.enumerate_cosets(fg.Presentation.parse("<a, b | a^3, b^2, (a b)^2>")
+        ...                     ).prove_upper_bound()
+        True
+        """
+        if "upper" not in self._cache:
+            found = prove_upper_bound(self.table, self.presentation.relators, self.subgroup,
+                                      max_seconds=max_seconds)
+            if found is None:
+                return None
+            self._cache["upper"] = found
+        return self._cache["upper"]
 
     def permutations(self) -> tuple[tuple[int, ...], ...]:
         """Return each generator's permutation of the cosets ``0..index-1`` (image tuples).

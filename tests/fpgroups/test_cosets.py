@@ -290,3 +290,37 @@ def test_trivial_groups_that_simplify_to_no_generators_get_a_solver(text):
     assert s.complete is True
     for g in P.generators:
         assert s.is_identity(g) is True
+
+
+# -- the upper bound re-proven from the table alone (fpgroups.cosets.upper_bound) ---------
+@pytest.mark.parametrize("text, index", [
+    ("<a, b | a^2, b^3, (a b)^7, [a, b]^4>", 168),              # PSL(2,7)
+    ("<a, b | a^4, a^2 b^-2, b a b^-1 a>", 8),                  # Q8
+    ("<a, b | a^2, b^3, (a b)^3>", 12),                         # A4
+    ("<a, b | a^2, b^2, (a b)^3>", 6),                          # S3
+])
+def test_the_deduction_closure_proves_the_index_upper_bound(text, index):
+    T = fg.enumerate_cosets(fg.Presentation.parse(text))
+    assert T.index == index and T.prove_upper_bound() is True
+
+
+def test_the_deduction_closure_refuses_a_false_upper_bound():
+    # the action of Z/6 = <a | a^6> on the cosets of <a^3>... given as a table of the
+    # trivial subgroup: a valid action (index >= 3) but index 6, so no proof of <= 3
+    P = fg.Presentation.parse("<a | a^6>")
+    T = CosetTable(P, (), np.array([[1, 2], [2, 0], [0, 1]]))
+    assert T.prove_upper_bound() is False
+    # the same table for the subgroup <a^3>: the bound holds and is proven
+    assert CosetTable(P, ("a^3",), np.array([[1, 2], [2, 0], [0, 1]])).prove_upper_bound()
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.integers(1, 12), st.integers(1, 12))
+def test_the_closure_never_proves_more_than_the_truth(m, k):
+    # Z/m acting on Z/gcd-many cosets: the table of <a | a^m> on d | m points proves the
+    # bound exactly when d == m (trivial subgroup) or when H = <a^d> is given
+    d = math.gcd(m, k)
+    table = np.array([[(c + 1) % d, (c - 1) % d] for c in range(d)])
+    P = fg.Presentation.parse(f"<a | a^{m}>")
+    assert CosetTable(P, (), table).prove_upper_bound() is (d == m)
+    assert CosetTable(P, (f"a^{d}",), table).prove_upper_bound() is True
