@@ -121,7 +121,7 @@ def prove_upper_bound(table: np.ndarray, relators, subgroup, *,
 
 
 def _tree_edges(t: np.ndarray, ng: int) -> list[int]:
-    """The edge ids of a breadth-first spanning tree of the coset graph from coset 0."""
+    """Return the edge ids of a breadth-first spanning tree of the coset graph from coset 0."""
     n = t.shape[0]
     seen = [False] * n
     seen[0] = True
@@ -142,7 +142,7 @@ def _tree_edges(t: np.ndarray, ng: int) -> list[int]:
 
 
 def _walk(t: np.ndarray, ng: int, start: np.ndarray, word) -> np.ndarray:
-    """Edge ids along ``word`` read from each coset of ``start``: shape (len(start), len)."""
+    """Return the edge ids along ``word`` read from each coset of ``start`` (one row each)."""
     cur = start.copy()
     out = np.empty((len(start), len(word)), dtype=np.int64)
     for k, letter in enumerate(word):
