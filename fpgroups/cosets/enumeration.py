@@ -53,7 +53,7 @@ from .._runner import OutOfBudget, Runner
 from ..errors import EnumerationBudgetError, InvalidArgumentError, VerificationError
 from ..presentation import Presentation, WordInput
 from ..words import Word
-from .table import CHECKS, ENUMERATED, CosetCertificate, CosetTable, column_of, verify_table
+from .table import CHECKS, ENUMERATED, CosetCertificate, CosetTable, column_of
 
 __all__ = ["CosetEnumeration", "enumerate_cosets", "MAX_COSETS", "MAX_ENTRIES", "STRATEGIES"]
 
@@ -631,18 +631,16 @@ class CosetEnumeration(Runner):
             self._c = 0     # cannot be complete after a coincidence: fill the holes again
             self._phase = "main"
             return
-        try:
-            verify_table(table, self.presentation.n_generators, self.presentation.relators,
-                         self.subgroup)
+        cert = CosetCertificate(n, CHECKS, self.strategy, self.defined, self.max_active,
+                                self.defined - n)
+        try:    # CosetTable re-checks the table with verify_table (once: it was run twice)
+            self._table = CosetTable(self.presentation, self.subgroup, table, certificate=cert,
+                                     provenance=ENUMERATED)
         except VerificationError as err:
             if err.check not in ("relator", "subgroup"):
                 raise
             self._lookahead("close")    # a relator fails somewhere: trace them all
             return
-        cert = CosetCertificate(n, CHECKS, self.strategy, self.defined, self.max_active,
-                                self.defined - n)
-        self._table = CosetTable(self.presentation, self.subgroup, table, certificate=cert,
-                                 provenance=ENUMERATED)
         self._phase = "done"
 
 
