@@ -330,13 +330,16 @@ def test_cyclic_covers_of_knots_have_the_homology_alexander_predicts():
 def test_six_fold_cyclic_cover_of_trefoil_is_f2_cross_z():
     """The commutator subgroup of the trefoil group is free of rank 2 (of infinite index,
     out of reach of a coset table); the kernel of G -> Z/6 contains it, and is
-    F2 x Z (the monodromy of the fibration has order 6): same abelian invariants and
-    low-index counts as <a, b, t | [a, t], [b, t]>."""
+    F2 x Z (the monodromy of the fibration has order 6): a verified isomorphism to
+    <a, b, t | [a, t], [b, t]> (fg.isomorphism), and the same abelian invariants and
+    low-index counts."""
     P = fg.examples.get("trefoil").presentation
     S = subgroup_presentation(P, cyclic_cover(P, 6))
     F2xZ = fg.Presentation.parse("<a, b, t | [a, t], [b, t]>")
     assert fg.abelian_invariants(S.presentation) == fg.abelian_invariants(F2xZ)
     assert count_subgroups(S.presentation, 3) == count_subgroups(F2xZ, 3)
+    iso = fg.isomorphism(S.presentation, F2xZ, max_seconds=10)
+    assert isinstance(iso, fg.Isomorphism) and iso.verify().proven
 
 
 def test_subgroup_presentation_accepts_tables_subgroups_and_permutations():
