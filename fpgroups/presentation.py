@@ -24,6 +24,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from ._parsing import (MAX_WORD_LENGTH, is_valid_name, parse_presentation_text, parse_relator_text,
                        parse_word_text)
 from .errors import InvalidPresentationError, InvalidWordError, UnknownGeneratorError
+from .symmetrized import SymmetrizedRelators
 from .words import Word, letter_runs
 
 #: The most generators ``Presentation.free`` and the GAP reader's ``FreeGroup(n)`` build.
@@ -313,11 +314,14 @@ class Presentation:
         return Presentation(names, self._relators, name=self._name)
 
     # -- derived data ----------------------------------------------------------------
-    def symmetrized_relators(self) -> tuple[Word, ...]:
-        """All cyclic permutations of the relators and their inverses.
+    def symmetrized_relators(self) -> SymmetrizedRelators:
+        """All cyclic permutations of the relators and their inverses (R*), lazily.
 
         Freely and cyclically reduced, trivial ones dropped, deduplicated, in a
-        deterministic order (relator by relator, its rotations, then its inverse's).
+        deterministic order (relator by relator, its rotations, then its inverse's). The
+        result is a :class:`~fpgroups.symmetrized.SymmetrizedRelators`: a sequence that
+        iterates, indexes and compares equal to the tuple of those words, but stores each
+        cyclic word once, so it is built in time linear in the relators' length.
 
         Examples
         --------
@@ -331,16 +335,7 @@ class Presentation:
         cached = self._cache.get("symmetrized")
         if cached is not None:
             return cached
-        seen: dict[Word, None] = {}
-        for r in self._relators:
-            core = r.cyclically_reduce()
-            if not core:
-                continue
-            for w in core.cyclic_permutations():
-                seen.setdefault(w)
-            for w in core.inverse().cyclic_permutations():
-                seen.setdefault(w)
-        result = tuple(seen)
+        result = SymmetrizedRelators(self._relators)
         self._cache["symmetrized"] = result
         return result
 

@@ -30,7 +30,7 @@ PACKAGES = ("fpgroups", "topo", "planning")
 #: everything under it); the longest matching key wins.
 LAYERS = {
     "errors": 0, "_progress": 0, "_runner": 0,
-    "words": 1, "_parsing": 1, "presentation": 1, "proofs": 1,
+    "words": 1, "_parsing": 1, "presentation": 1, "proofs": 1, "symmetrized": 1,
     "homomorphism": 2, "interop": 2, "examples": 2, "braids": 2, "permgroups": 2,
     "tietze": 3, "solvers": 3,
     "invariants": 4, "rewriting": 4, "dehn": 4, "cosets": 4, "subgroups": 4,
