@@ -48,7 +48,7 @@ from ..presentation import Presentation, WordInput
 from ..proofs import Consequence, Factor
 from ..solvers.base import Solver
 from ..words import Word, prefix_function
-from .cancellation import _max_pieces
+from ._pieces import piece_ratio
 
 __all__ = ["DehnSolver", "DehnReduction", "Replacement", "dehn_method", "TREFOIL_DEHN",
            "symmetrized_with_provenance"]
@@ -484,7 +484,7 @@ def _proven_certificate(P: Presentation) -> str | None:
     sym = P.symmetrized_relators()
     if not sym:
         return "no relators: Dehn's algorithm is free reduction in a free group"
-    ratio = max(Fraction(k, len(z)) for z, k in _max_pieces(sym).items())
+    ratio = piece_ratio(sym)
     if ratio >= Fraction(1, 6):
         return None
     return (f"C'(1/6) small cancellation (largest piece ratio {ratio}): "

@@ -32,11 +32,17 @@ from __future__ import annotations
 
 from fractions import Fraction
 
+from collections.abc import Iterator, Mapping
+
+import numpy as np
+
 from ..errors import InvalidPresentationError
 from ..presentation import Presentation
+from ..symmetrized import SymmetrizedRelators
 from ..words import Word
+from ._pieces import least_cycle, least_piece_count, max_piece_lengths, piece_ratio
 
-__all__ = ["small_cancellation", "SmallCancellation"]
+__all__ = ["small_cancellation", "SmallCancellation", "PieceLengths"]
 
 #: Cycles r_1..r_h are looked for up to this h when computing T(q).
 T_SEARCH_LIMIT = 12
@@ -74,10 +80,11 @@ class SmallCancellation:
     Attributes
     ----------
     presentation : Presentation
-    symmetrized : tuple of Word
-        R*, as :meth:`Presentation.symmetrized_relators` gives it.
-    max_piece : dict of Word to int
-        For each element of R*, the length of its longest piece prefix.
+    symmetrized : SymmetrizedRelators
+        R*, as :meth:`Presentation.symmetrized_relators` gives it (a lazy sequence of words).
+    max_piece : PieceLengths
+        For each element of R*, the length of its longest piece prefix: a read-only mapping
+        from Word to int (lookups in linear time, no word materialized until asked).
     piece_ratio : Fraction
         The largest |piece| / |r| over pieces that are prefixes of r (0 without pieces):
         C'(λ) holds exactly for λ > piece_ratio.
@@ -91,12 +98,10 @@ class SmallCancellation:
     def __init__(self, P: Presentation):
         self.presentation = P
         self.symmetrized = P.symmetrized_relators()
-        self.max_piece = _max_pieces(self.symmetrized)
-        ratio = Fraction(0)
-        for z, k in self.max_piece.items():
-            ratio = max(ratio, Fraction(k, len(z)))
-        self.piece_ratio = ratio
-        self.c_p = _least_piece_count(self.symmetrized, self.max_piece)
+        lengths = max_piece_lengths(self.symmetrized)
+        self.max_piece = PieceLengths(self.symmetrized, lengths)
+        self.piece_ratio = piece_ratio(self.symmetrized, lengths)
+        self.c_p = least_piece_count(self.symmetrized, lengths)
         self._t_q: list = []
 
     def __repr__(self) -> str:
@@ -115,7 +120,7 @@ class SmallCancellation:
     def t_q(self) -> int | None:
         """The largest q with T(q), computed on first use (None: no short cycle, see above)."""
         if not self._t_q:
-            self._t_q.append(_least_cycle(self.symmetrized))
+            self._t_q.append(least_cycle(self.symmetrized, T_SEARCH_LIMIT))
         return self._t_q[0]
 
     def satisfies_t(self, q: int) -> bool:
@@ -132,7 +137,7 @@ class SmallCancellation:
         >>> len(small_cancellation(fg.examples.get("Z2").presentation).pieces())
         4
         """
-        found = {z[:k] for z, k in self.max_piece.items() if k}
+        found = {self.max_piece.piece(i) for i, k in enumerate(self.max_piece.lengths) if k}
         every = {p[:j] for p in found for j in range(1, len(p) + 1)}
         return tuple(sorted(every, key=Word.shortlex_key))
 
@@ -195,83 +200,52 @@ class SmallCancellation:
                 "n_pieces": len(self.pieces()), "n_symmetrized": len(self.symmetrized)}
 
 
-# -- helpers ---------------------------------------------------------------------------------
-def _lcp(a: tuple, b: tuple) -> int:
-    n = min(len(a), len(b))
-    k = 0
-    while k < n and a[k] == b[k]:
-        k += 1
-    return k
+class PieceLengths(Mapping[Word, int]):
+    """Read-only mapping: element of R* to the length of its longest piece prefix.
 
+    Iterates R* in its order; ``lengths[i]`` is the value of ``symmetrized[i]``.
 
-def _max_pieces(sym: tuple[Word, ...]) -> dict[Word, int]:
-    """Longest common prefix of each element with any other (neighbours in sorted order)."""
-    order = sorted(sym, key=lambda w: w.letters)
-    best = {w: 0 for w in sym}
-    for a, b in zip(order, order[1:], strict=False):
-        k = _lcp(a.letters, b.letters)
-        best[a] = max(best[a], k)
-        best[b] = max(best[b], k)
-    return best
+    Examples
+    --------
+    >>> import fpgroups as fg
+    >>> mp = small_cancellation(fg.examples.get("Z2").presentation).max_piece
+    >>> len(mp), mp[fg.Word([1, 2, -1, -2])], len(mp.piece(0))
+    (8, 1, 1)
+    """
 
+    __slots__ = ("symmetrized", "lengths")
 
-def _least_piece_count(sym: tuple[Word, ...], max_piece: dict[Word, int]) -> int | None:
-    """Min over r in R* of the fewest pieces whose concatenation is r (None: never)."""
-    best: int | None = None
-    for z in sym:
-        t = z.letters
+    def __init__(self, symmetrized: SymmetrizedRelators, lengths: np.ndarray):
+        self.symmetrized = symmetrized
+        self.lengths = tuple(lengths.tolist())
+
+    def __getitem__(self, w: Word) -> int:
+        i = self.symmetrized.locate(w)
+        if i is None:
+            raise KeyError(w)
+        return self.lengths[i]
+
+    def __contains__(self, w) -> bool:
+        return self.symmetrized.locate(w) is not None
+
+    def __iter__(self) -> Iterator[Word]:
+        return iter(self.symmetrized)
+
+    def __len__(self) -> int:
+        return len(self.lengths)
+
+    def items(self):  # type: ignore[override]
+        """Pairs (element, longest piece length) in the order of R*, without lookups."""
+        return zip(self.symmetrized, self.lengths, strict=True)
+
+    def values(self):  # type: ignore[override]
+        """The lengths, in the order of R*."""
+        return iter(self.lengths)
+
+    def piece(self, i: int) -> Word:
+        """The longest piece prefix of element ``i`` of R* (only its letters are built)."""
+        c, off = self.symmetrized.rotation(i)
+        t, k = self.symmetrized.cores[c], self.lengths[i]
         n = len(t)
-        reach = [0] * n  # reach[i]: the longest piece starting at position i of z
-        for i in range(n):
-            rot = Word._from_reduced(t[i:] + t[:i])
-            reach[i] = min(max_piece.get(rot, 0), n - i)
-        # fewest jumps from 0 to n, each jump from i to i+1..i+reach[i] (jump game)
-        count, end, far, i = 0, 0, 0, 0
-        while end < n:
-            while i <= end and i < n:
-                far = max(far, i + reach[i])
-                i += 1
-            if far <= end:
-                count = -1
-                break
-            count += 1
-            end = far
-        if count > 0 and (best is None or count < best):
-            best = count
-    return best
-
-
-def _least_cycle(sym: tuple[Word, ...]) -> int | None:
-    """Least h >= 3 with a T-violating cycle of length h, searched up to T_SEARCH_LIMIT."""
-    n = len(sym)
-    index = {w: i for i, w in enumerate(sym)}
-    by_first: dict[int, int] = {}
-    for i, w in enumerate(sym):
-        by_first[w[0]] = by_first.get(w[0], 0) | (1 << i)
-    succ = []
-    for w in sym:
-        mask = by_first.get(-w[-1], 0)
-        inv = index.get(w.inverse())
-        if inv is not None:
-            mask &= ~(1 << inv)
-        succ.append(mask)
-    best = None
-    for start in range(n):
-        frontier = 1 << start
-        for h in range(1, T_SEARCH_LIMIT + 1):
-            if best is not None and h >= best:
-                break
-            nxt = 0
-            f = frontier
-            while f:
-                low = f & -f
-                nxt |= succ[low.bit_length() - 1]
-                f ^= low
-            frontier = nxt
-            if not frontier:
-                break
-            if h >= 3 and frontier >> start & 1:
-                best = h
-                break
-    return best
-
+        letters = t[off:off + k] if off + k <= n else t[off:] + t[:off + k - n]
+        return Word._from_reduced(letters)
