@@ -180,14 +180,14 @@ class SymmetrizedRelators(Sequence[Word]):
         if isinstance(other, SymmetrizedRelators):
             return self.cores == other.cores
         if isinstance(other, tuple):
-            return len(other) == self._len and all(a == b for a, b in zip(self, other))
+            return len(other) == self._len and all(a == b for a, b in zip(self, other, strict=True))
         return NotImplemented
 
     def __hash__(self) -> int:
         return hash(tuple(self))
 
     def __repr__(self) -> str:
-        letters = sum(len(t) * p for t, p in zip(self.cores, self.periods))
+        letters = sum(len(t) * p for t, p in zip(self.cores, self.periods, strict=True))
         if letters <= REPR_MAX_LETTERS:
             return repr(tuple(self))
         return (f"<SymmetrizedRelators: {self._len} words from {len(self.cores)} cyclic "

@@ -34,17 +34,21 @@ from ..words import Word, _least_rotation
 
 __all__ = ["max_piece_lengths", "piece_ratio", "least_piece_count", "least_cycle"]
 
+#: Positions and ranks fit in 32 bits (R* of more than 2^31 elements is refused by memory
+#: long before); keys of two ranks are built in 64 bits.
+_INT = np.int32
+
 
 def _layout(sym: SymmetrizedRelators):
     """Per element: first letter, start of its core's block, period, offset, length."""
-    starts = np.asarray(sym._starts[:-1], dtype=np.int64)
-    periods = np.asarray(sym.periods, dtype=np.int64)
-    lengths = np.asarray([len(t) for t in sym.cores], dtype=np.int64)
-    letters = np.fromiter((x for t, p in zip(sym.cores, sym.periods) for x in t[:p]),
-                          dtype=np.int64, count=len(sym))
+    starts = np.asarray(sym._starts[:-1], dtype=_INT)
+    periods = np.asarray(sym.periods, dtype=_INT)
+    lengths = np.asarray([len(t) for t in sym.cores], dtype=_INT)
+    letters = np.fromiter((x for t, p in zip(sym.cores, sym.periods, strict=True) for x in t[:p]),
+                          dtype=_INT, count=len(sym))
     base = np.repeat(starts, periods)
     per = np.repeat(periods, periods)
-    off = np.arange(len(sym), dtype=np.int64) - base
+    off = np.arange(len(sym), dtype=_INT) - base
     return letters, base, per, off, np.repeat(lengths, periods)
 
 
@@ -60,62 +64,62 @@ def max_piece_lengths(sym: SymmetrizedRelators) -> np.ndarray:
     """
     N = len(sym)
     if N < 2:
-        return np.zeros(N, dtype=np.int64)
+        return np.zeros(N, dtype=_INT)
     letters, base, per, off, length = _layout(sym)
-    rank = np.unique(letters, return_inverse=True)[1].astype(np.int64)
+    rank = np.unique(letters, return_inverse=True)[1]
+    del letters
     classes = int(rank.max()) + 1
+    rank = rank.astype(_INT)
     ranks = [rank]
     h = 1
     while classes < N:
-        key = rank * N + rank[base + (off + h) % per]
+        key = rank.astype(np.int64) * N + rank[base + (off + h) % per]
         uniq, new = np.unique(key, return_inverse=True)
+        del key
         if len(uniq) == classes:   # the partition is stable: equal ranks mean equal words
             break
-        rank, classes = new.astype(np.int64), len(uniq)
+        rank, classes = new.astype(_INT), len(uniq)
         ranks.append(rank)
         h *= 2
-    order = np.argsort(rank, kind="stable")
-    x, y = order[:-1], order[1:]
-    lcp = np.zeros(N - 1, dtype=np.int64)
+    order = np.argsort(rank, kind="stable").astype(_INT)
+    bx, ox, px = base[order[:-1]], off[order[:-1]], per[order[:-1]]
+    by, oy, py = base[order[1:]], off[order[1:]], per[order[1:]]
+    del base, off, per
+    lcp = np.zeros(N - 1, dtype=_INT)
     for k in range(len(ranks) - 1, -1, -1):
         rk = ranks[k]
-        m = rk[base[x] + (off[x] + lcp) % per[x]] == rk[base[y] + (off[y] + lcp) % per[y]]
-        lcp += m.astype(np.int64) << k
+        m = rk[bx + (ox + lcp) % px] == rk[by + (oy + lcp) % py]
+        lcp += m.astype(_INT) << k
     infinite = int(length.max()) + 1
-    lcp[rank[x] == rank[y]] = infinite
+    lcp[rank[order[:-1]] == rank[order[1:]]] = infinite
+    del ranks, rank, bx, ox, px, by, oy, py
     n_sorted = length[order]
-    left = np.zeros(N, dtype=np.int64)
-    right = np.zeros(N, dtype=np.int64)
-    left[1:] = np.minimum(lcp, n_sorted[:-1])
-    right[:-1] = np.minimum(lcp, n_sorted[1:])
-    best = np.minimum(np.maximum(left, right), n_sorted)
+    best = np.zeros(N, dtype=_INT)
+    best[1:] = np.minimum(lcp, n_sorted[:-1])
+    best[:-1] = np.maximum(best[:-1], np.minimum(lcp, n_sorted[1:]))
+    best = np.minimum(best, n_sorted)
     # go on past a neighbour that is a whole (shorter) prefix of the element
-    lcp_l = np.zeros(N, dtype=np.int64)
-    lcp_r = np.zeros(N, dtype=np.int64)
-    lcp_l[1:] = lcp
-    lcp_r[:-1] = lcp
     further = np.zeros(N, dtype=bool)
     further[1:] |= (n_sorted[:-1] < lcp) & (best[1:] < np.minimum(lcp, n_sorted[1:]))
     further[:-1] |= (n_sorted[1:] < lcp) & (best[:-1] < np.minimum(lcp, n_sorted[:-1]))
-    lcp_list, n_list = lcp.tolist(), n_sorted.tolist()
     for r in np.nonzero(further)[0].tolist():
-        na, b = n_list[r], int(best[r])
-        m, j = infinite, r - 1
+        na, b = int(n_sorted[r]), int(best[r])
+        run, j = infinite, r - 1
         while j >= 0:
-            m = min(m, lcp_list[j])
-            if min(m, na) <= b:
+            run = min(run, int(lcp[j]))
+            if min(run, na) <= b:
                 break
-            b = max(b, min(m, n_list[j], na))
+            b = max(b, min(run, int(n_sorted[j]), na))
             j -= 1
-        m, j = infinite, r + 1
+        run, j = infinite, r + 1
         while j < N:
-            m = min(m, lcp_list[j - 1])
-            if min(m, na) <= b:
+            run = min(run, int(lcp[j - 1]))
+            if min(run, na) <= b:
                 break
-            b = max(b, min(m, n_list[j], na))
+            b = max(b, min(run, int(n_sorted[j]), na))
             j += 1
         best[r] = b
-    out = np.empty(N, dtype=np.int64)
+    out = np.empty(N, dtype=_INT)
     out[order] = best
     return out
 
@@ -132,27 +136,27 @@ def piece_ratio(sym: SymmetrizedRelators, pieces: np.ndarray | None = None) -> F
 
 
 def least_piece_count(sym: SymmetrizedRelators, pieces: np.ndarray) -> int | None:
-    """Min over r in R* of the fewest pieces whose product is r (None: no r is one)."""
+    """Min over r in R* of the fewest pieces whose product is r (None: no r is one).
+
+    With ``g(x) = x + reach(x)`` non-decreasing, greedy jumps are optimal from any start,
+    and some optimal factorization breaks in ``(j, j + reach(j)]`` for the position j of
+    least reach (the piece over letter j ends there); so only those ``reach(j)`` starts are
+    tried, each in at most ``n / reach(j) + 1`` jumps: linear time, constant extra memory.
+    """
     best: int | None = None
     for c, t in enumerate(sym.cores):
         p, n, s = sym.periods[c], len(t), sym._starts[c]
-        reach = pieces[s:s + p]
-        if not reach.all():
+        reach = pieces[s:s + p].tolist()
+        least = min(reach)
+        if not least:
             continue   # a letter no piece starts at: nothing covers it
-        end = p - 1 + n
-        jump = np.minimum(np.arange(end + 1) + np.resize(reach, end + 1), end)
-        levels = [jump]
-        while (1 << len(levels)) <= n:
-            levels.append(levels[-1][levels[-1]])
-        start = np.arange(p)
-        pos, count = start.copy(), np.zeros(p, dtype=np.int64)
-        for k in range(len(levels) - 1, -1, -1):
-            cand = levels[k][pos]
-            move = cand < start + n
-            pos = np.where(move, cand, pos)
-            count += move.astype(np.int64) << k
-        fewest = int(count.min()) + 1
-        best = fewest if best is None else min(best, fewest)
+        j = reach.index(least)
+        for start in range(j + 1, j + least + 1):
+            pos, count, goal = start, 0, start + n
+            while pos < goal:
+                pos += reach[pos % p]
+                count += 1
+            best = count if best is None else min(best, count)
     return best
 
 
@@ -161,9 +165,8 @@ def _inverse_index(sym: SymmetrizedRelators, off: np.ndarray) -> np.ndarray:
     shift = []   # core c inverted is core c2 rotated by d
     for t in sym.cores:
         inv = tuple(-x for x in reversed(t))
-        c2 = sym._keys[_least_rotation(inv)]
-        core = sym.cores[c2]
-        shift.append((c2, _rotation_of(core, inv)))
+        k = sym._keys[_least_rotation(inv)]
+        shift.append((k, _rotation_of(sym.cores[k], inv)))
     c2 = np.asarray([s[0] for s in shift], dtype=np.int64)
     d = np.asarray([s[1] for s in shift], dtype=np.int64)
     lengths = np.asarray([len(t) for t in sym.cores], dtype=np.int64)
@@ -177,7 +180,7 @@ def _inverse_index(sym: SymmetrizedRelators, off: np.ndarray) -> np.ndarray:
 
 
 def _rotation_of(core: tuple, w: tuple) -> int:
-    """The offset j with ``core`` rotated left by j equal to ``w`` (a rotation of it)."""
+    """Return the offset j with ``core`` rotated left by j equal to ``w`` (a rotation of it)."""
     return Word._from_reduced(core + core).find(Word._from_reduced(w))
 
 
@@ -207,8 +210,11 @@ def least_cycle(sym: SymmetrizedRelators, limit: int) -> int | None:
 
 
 def _least_cycle_graph(first: list, last: list, inv: list, limit: int) -> int | None:
-    """Least h >= 3 (up to ``limit``) with a closed walk of h steps r -> s (s starts with
-    the inverse of r's last letter, s != r^-1), by bitset breadth-first search."""
+    """Return the least h >= 3 (up to ``limit``) with a closed walk of h steps, or None.
+
+    A step r -> s needs s to start with the inverse of r's last letter and s != r^-1;
+    bitset breadth-first search from every element.
+    """
     n = len(first)
     by_first: dict[int, int] = {}
     for i, x in enumerate(first):

@@ -462,10 +462,15 @@ def symmetrized_with_provenance(P: Presentation) -> list[tuple[Word, int, int, W
 #: ``n``); bigger presentations are matched by :class:`_HashMatcher` (linear memory).
 AUTOMATON_MAX_STATES = 20_000
 
-#: Largest symmetrized relator set (in letters, ``2 n^2`` per relator of length ``n``) whose
-#: small cancellation conditions the solver computes; beyond it C'(1/6) is not checked and
-#: the solver is not complete (nothing proven, memory kept linear in the input).
+#: Largest total length of the relators' cyclic cores whose small cancellation conditions the
+#: solver computes (near-linear time and memory since issue 13.10: R* is never materialized);
+#: beyond it C'(1/6) is not checked and the solver is not complete (nothing proven).
 SMALL_CANCELLATION_MAX_LETTERS = 2_000_000
+
+
+def _small_cancellation_checked(P: Presentation) -> bool:
+    """Return True when the relators are short enough for :func:`_proven_certificate` to decide."""
+    return sum(len(r.cyclically_reduce()) for r in P.relators) <= SMALL_CANCELLATION_MAX_LETTERS
 
 
 def _symmetrized_size(P: Presentation) -> int:
@@ -479,7 +484,7 @@ def _proven_certificate(P: Presentation) -> str | None:
     Only the piece ratio is computed (what C'(1/6) needs), as
     :attr:`~fpgroups.dehn.cancellation.SmallCancellation.dehn_certificate` words it.
     """
-    if _symmetrized_size(P) > SMALL_CANCELLATION_MAX_LETTERS:
+    if not _small_cancellation_checked(P):
         return None
     sym = P.symmetrized_relators()
     if not sym:

@@ -239,11 +239,11 @@ class PieceLengths(Mapping[Word, int]):
         return zip(self.symmetrized, self.lengths, strict=True)
 
     def values(self):  # type: ignore[override]
-        """The lengths, in the order of R*."""
+        """Return the lengths, in the order of R*."""
         return iter(self.lengths)
 
     def piece(self, i: int) -> Word:
-        """The longest piece prefix of element ``i`` of R* (only its letters are built)."""
+        """Return the longest piece prefix of element ``i`` of R* (only its letters are built)."""
         c, off = self.symmetrized.rotation(i)
         t, k = self.symmetrized.cores[c], self.lengths[i]
         n = len(t)

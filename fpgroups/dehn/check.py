@@ -49,7 +49,7 @@ from ..proofs import Consequence
 from ..words import Word
 from .._runner import budget_exceeded, check_on_budget
 from ._diagram_search import DehnSearch, _describe_system
-from .algorithm import SMALL_CANCELLATION_MAX_LETTERS, _proven_certificate, _symmetrized_size
+from .algorithm import _proven_certificate, _small_cancellation_checked, _symmetrized_size
 
 __all__ = ['check_dehn', 'DehnCheck', 'SEARCH_MAX_LETTERS']
 
@@ -224,7 +224,7 @@ def check_dehn(P: Presentation, max_length: int = 12, max_seconds: float = 5.0,
         reason = (f"nothing proven: the relators are too long for the counterexample search "
                   f"(their {size} rotation letters exceed SEARCH_MAX_LETTERS="
                   f"{SEARCH_MAX_LETTERS}; C'(1/6) "
-                  + ("does not hold)" if size <= SMALL_CANCELLATION_MAX_LETTERS else
+                  + ("does not hold)" if _small_cancellation_checked(P) else
                      "was not checked either)"))
         if hypothesis:
             reason = (f"assumed by the caller's hypothesis {hypothesis!r}, not proven here; "

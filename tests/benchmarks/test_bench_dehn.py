@@ -7,6 +7,11 @@ shorter Dehn-reduced word equal to the input, checked here in the Burau represen
 mod p). The baseline is free reduction of a 10^5-letter word in the same run; the issue
 asks the 10^5 Dehn case to cost at most about 10 times that.
 
+Small cancellation (issue 13.10): ``fg.small_cancellation`` of one random cyclically
+reduced relator of 10^3, 10^4, 10^5 letters (pieces, C'(λ), C(p), T(q)), beside the old
+quadratic code (kept in ``tests/fpgroups/test_pieces_fast.py``) on 300 letters, where it
+still finishes in seconds; the goal is 10^5 letters in about 1 s.
+
 Measure by hand with
 ``.venv/bin/python -m pytest tests/benchmarks/test_bench_dehn.py --benchmark-enable -q``.
 """
@@ -14,7 +19,10 @@ Measure by hand with
 from __future__ import annotations
 
 import random
+import sys
 import time
+from fractions import Fraction
+from pathlib import Path
 
 import pytest
 
@@ -140,4 +148,59 @@ def test_scaling_against_free_reduction():
                                              for n, t in zip(SIZES, times, strict=True))
                      + f"; 10^5 / free = {times[-1] / base:.1f}x")
         assert times[-1] / base < 25
+    print("\n".join(lines))
+
+
+# -- small cancellation of one long random relator (issue 13.10) ---------------------------
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "fpgroups"))
+from test_pieces_fast import old_report  # noqa: E402  (the old quadratic code, the oracle)
+
+SC_SIZES = [10**3, 10**4, 10**5]
+#: The old code only where it finishes in seconds (10^3 letters took 36 s on a loaded machine).
+SC_OLD_SIZES = [300]
+
+
+def random_relator(n: int, seed: int) -> list[int]:
+    """A cyclically reduced random word of exactly ``n`` letters in a, b."""
+    rng = random.Random(seed)
+    w = [1]
+    while len(w) < n:
+        x = rng.choice([1, -1, 2, -2])
+        if x != -w[-1] and (len(w) < n - 1 or x != -w[0]):
+            w.append(x)
+    return w
+
+
+SC_RELATORS = {n: random_relator(n, n) for n in SC_SIZES + SC_OLD_SIZES}
+
+
+def small_cancellation_report(letters: list[int]) -> tuple:
+    """The whole report from a fresh presentation: R*, pieces, C'(λ), C(p), T(q)."""
+    sc = fg.small_cancellation(fg.Presentation(["a", "b"], [letters]))
+    return sc.piece_ratio, sc.c_p, sc.t_q
+
+
+@pytest.mark.parametrize("n", SC_SIZES)
+def test_small_cancellation_long_relator(benchmark, n):
+    ratio, c_p, t_q = benchmark(small_cancellation_report, SC_RELATORS[n])
+    assert ratio < Fraction(1, 6) and c_p > 6 and t_q == 3
+
+
+def test_small_cancellation_against_the_old_code():
+    """Old and new agree where the old one finishes; 10^5 letters within ~1 s (slack x5)."""
+    lines = []
+    for n in SC_OLD_SIZES:
+        P = fg.Presentation(["a", "b"], [SC_RELATORS[n]])
+        t = time.perf_counter()
+        old = old_report(P)[2:]
+        t_old = time.perf_counter() - t
+        t_new = best_of(small_cancellation_report, SC_RELATORS[n])
+        assert small_cancellation_report(SC_RELATORS[n]) == old
+        lines.append(f"{n} letters: old {t_old * 1e3:.0f} ms, new {t_new * 1e3:.1f} ms, "
+                     f"old/new = {t_old / t_new:.0f}x")
+    for n in SC_SIZES:
+        t_new = best_of(small_cancellation_report, SC_RELATORS[n], repeat=2)
+        lines.append(f"{n} letters: new {t_new * 1e3:.1f} ms (old: not run, quadratic)")
+        if n == 10**5:
+            assert t_new < 5.0
     print("\n".join(lines))

@@ -288,7 +288,8 @@ def test_long_relators_build_in_linear_memory():
     peak = tracemalloc.get_traced_memory()[1]
     tracemalloc.stop()
     assert peak < 60_000_000              # the automaton: about 8 * 10^8 states
-    assert s.complete is None             # C'(1/6) not checked at this size: nothing claimed
+    assert s.complete is True             # C'(1/6) proven in near-linear time (issue 13.10)
+    assert "Greendlinger" in s.certificate
     assert s.is_identity(r.conjugate(P.word("a b"))) is True
     half = r[:10_001]
     assert s.reduce(half) == r[10_001:].inverse()

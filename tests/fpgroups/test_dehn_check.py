@@ -306,7 +306,8 @@ def test_long_relators_keep_the_budget_and_memory():
         tracemalloc.stop()
         assert elapsed <= 1.1 * 2.0 + 0.2
         assert peak < 200 * n          # linear in the input (R* would be 2 n^2 letters)
-        assert result.complete is None and "too long" in result.reason
+        # since issue 13.10 the pieces are near-linear: C'(1/6) is proven, not skipped
+        assert result.complete is True and "Greendlinger" in result.reason
     bs23 = fg.Presentation.parse("<a, b | b a^2 b^-1 a^-3>")
     t = time.perf_counter()
     check_dehn(bs23, max_seconds=1.0, max_candidates=10**7)

@@ -46,7 +46,7 @@ def _lcp(a, b):
 def old_max_pieces(sym):
     order = sorted(sym, key=lambda w: w.letters)
     best = {w: 0 for w in sym}
-    for a, b in zip(order, order[1:]):
+    for a, b in zip(order, order[1:], strict=False):
         k = _lcp(a.letters, b.letters)
         best[a] = max(best[a], k)
         best[b] = max(best[b], k)
@@ -121,7 +121,8 @@ def old_report(P):
 def assert_same_as_old(P):
     sym, mp, ratio, c_p, t_q = old_report(P)
     sc = small_cancellation(P)
-    assert sc.symmetrized == sym and tuple(sc.symmetrized) == sym and len(sc.symmetrized) == len(sym)
+    assert sc.symmetrized == sym and tuple(sc.symmetrized) == sym
+    assert len(sc.symmetrized) == len(sym)
     assert dict(sc.max_piece.items()) == mp
     assert all(sc.max_piece[w] == k for w, k in mp.items())
     assert (sc.piece_ratio, sc.c_p, sc.t_q) == (ratio, c_p, t_q)
@@ -234,3 +235,19 @@ def test_long_relator_is_fast_and_compact():
     hits = [i for i in range(len(sym)) if sc.max_piece.piece(i)[:len(piece)] == piece
             and lengths[i] >= len(piece)]
     assert len(hits) >= 2   # the longest piece is a prefix of two distinct elements
+
+
+def test_dehn_solver_is_proven_complete_on_a_long_relator():
+    """Near-linear pieces let DehnSolver certify C'(1/6) on relators it used to skip."""
+    rng = random.Random(11)
+    w = [1]
+    while len(w) < 20000:
+        x = rng.choice([1, -1, 2, -2])
+        if x != -w[-1] and (len(w) < 19999 or x != -w[0]):
+            w.append(x)
+    P = fg.Presentation(["a", "b"], [w])
+    s = fg.DehnSolver(P)
+    assert s.complete and "Greendlinger" in s.certificate
+    r = Word(w)
+    assert s.is_identity(r[:7000] * r * r[:7000].inverse()) is True
+    assert s.is_identity(r[:12000]) is False      # complete: a nonempty Dehn form is not 1
