@@ -103,6 +103,7 @@ class SmallCancellation:
         self.piece_ratio = piece_ratio(self.symmetrized, lengths)
         self.c_p = least_piece_count(self.symmetrized, lengths)
         self._t_q: list = []
+        self._pieces: list = []
 
     def __repr__(self) -> str:
         return f"<SmallCancellation {self.summary().splitlines()[0]} for {self.presentation}>"
@@ -137,9 +138,16 @@ class SmallCancellation:
         >>> len(small_cancellation(fg.examples.get("Z2").presentation).pieces())
         4
         """
-        found = {self.max_piece.piece(i) for i, k in enumerate(self.max_piece.lengths) if k}
-        every = {p[:j] for p in found for j in range(1, len(p) + 1)}
+        every = (Word._from_reduced(t) for t in self._piece_letters())
         return tuple(sorted(every, key=Word.shortlex_key))
+
+    def _piece_letters(self) -> set[tuple[int, ...]]:
+        """The pieces as letter tuples (each built once, no Word until asked)."""
+        if not self._pieces:
+            found = {self.max_piece.piece(i).letters
+                     for i, k in enumerate(self.max_piece.lengths) if k}
+            self._pieces.append({p[:j] for p in found for j in range(1, len(p) + 1)})
+        return self._pieces[0]
 
     # -- what follows from them -------------------------------------------------------
     @property
@@ -197,7 +205,7 @@ class SmallCancellation:
         """JSON-friendly summary."""
         return {"piece_ratio": str(self.piece_ratio), "c_prime_1_6": self.dehn_complete,
                 "c_p": self.c_p, "t_q": self.t_q, "theorems": list(self.theorems()),
-                "n_pieces": len(self.pieces()), "n_symmetrized": len(self.symmetrized)}
+                "n_pieces": len(self._piece_letters()), "n_symmetrized": len(self.symmetrized)}
 
 
 class PieceLengths(Mapping[Word, int]):
