@@ -31,6 +31,8 @@ from ._runner import Runner
 # 1: values
 from .words import Word, free_reduce
 from .presentation import Presentation
+# 1: the lazy symmetrized relators R* (issue 13.10)
+from .symmetrized import SymmetrizedRelators
 from .proofs import Consequence, Factor
 # 2: maps, interop, the catalogue
 from .homomorphism import Homomorphism, Isomorphism
@@ -87,6 +89,7 @@ __all__ = [
     "BatchError", "TaskTimeoutError", "WorkerDiedError", "UnreachableSchedulerError",
     # values
     "Word", "free_reduce", "Presentation", "Factor", "Consequence",
+    "SymmetrizedRelators",  # the lazy R* (issue 13.10)
     # maps, interop, catalogue
     "Homomorphism", "Isomorphism", "from_snappy", "to_snappy", "examples",
     # Tietze, solvers

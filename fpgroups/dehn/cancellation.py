@@ -142,7 +142,7 @@ class SmallCancellation:
         return tuple(sorted(every, key=Word.shortlex_key))
 
     def _piece_letters(self) -> set[tuple[int, ...]]:
-        """The pieces as letter tuples (each built once, no Word until asked)."""
+        """Return the pieces as letter tuples (built once, no Word until asked)."""
         if not self._pieces:
             found = {self.max_piece.piece(i).letters
                      for i, k in enumerate(self.max_piece.lengths) if k}
