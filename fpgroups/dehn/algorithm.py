@@ -48,7 +48,7 @@ from ..presentation import Presentation, WordInput
 from ..proofs import Consequence, Factor
 from ..solvers.base import Solver
 from ..words import Word, prefix_function
-from .cancellation import _max_pieces
+from ._pieces import piece_ratio
 
 __all__ = ["DehnSolver", "DehnReduction", "Replacement", "dehn_method", "TREFOIL_DEHN",
            "symmetrized_with_provenance"]
@@ -462,10 +462,15 @@ def symmetrized_with_provenance(P: Presentation) -> list[tuple[Word, int, int, W
 #: ``n``); bigger presentations are matched by :class:`_HashMatcher` (linear memory).
 AUTOMATON_MAX_STATES = 20_000
 
-#: Largest symmetrized relator set (in letters, ``2 n^2`` per relator of length ``n``) whose
-#: small cancellation conditions the solver computes; beyond it C'(1/6) is not checked and
-#: the solver is not complete (nothing proven, memory kept linear in the input).
+#: Largest total length of the relators' cyclic cores whose small cancellation conditions the
+#: solver computes (near-linear time and memory since issue 13.10: R* is never materialized);
+#: beyond it C'(1/6) is not checked and the solver is not complete (nothing proven).
 SMALL_CANCELLATION_MAX_LETTERS = 2_000_000
+
+
+def _small_cancellation_checked(P: Presentation) -> bool:
+    """Return True when the relators are short enough for :func:`_proven_certificate` to decide."""
+    return sum(len(r.cyclically_reduce()) for r in P.relators) <= SMALL_CANCELLATION_MAX_LETTERS
 
 
 def _symmetrized_size(P: Presentation) -> int:
@@ -479,12 +484,12 @@ def _proven_certificate(P: Presentation) -> str | None:
     Only the piece ratio is computed (what C'(1/6) needs), as
     :attr:`~fpgroups.dehn.cancellation.SmallCancellation.dehn_certificate` words it.
     """
-    if _symmetrized_size(P) > SMALL_CANCELLATION_MAX_LETTERS:
+    if not _small_cancellation_checked(P):
         return None
     sym = P.symmetrized_relators()
     if not sym:
         return "no relators: Dehn's algorithm is free reduction in a free group"
-    ratio = max(Fraction(k, len(z)) for z, k in _max_pieces(sym).items())
+    ratio = piece_ratio(sym)
     if ratio >= Fraction(1, 6):
         return None
     return (f"C'(1/6) small cancellation (largest piece ratio {ratio}): "
