@@ -634,8 +634,8 @@ class CosetEnumeration(Runner):
         cert = CosetCertificate(n, CHECKS, self.strategy, self.defined, self.max_active,
                                 self.defined - n)
         try:    # CosetTable re-checks the table with verify_table (once: it was run twice)
-            self._table = CosetTable(self.presentation, self.subgroup, table, certificate=cert,
-                                     provenance=ENUMERATED)
+            self._table = CosetTable(self.presentation, self.subgroup, table, certificate=cert)
+            object.__setattr__(self._table, "provenance", ENUMERATED)
         except VerificationError as err:
             if err.check not in ("relator", "subgroup"):
                 raise

@@ -36,8 +36,9 @@ class FiniteSolver(Solver):
     Parameters
     ----------
     table : CosetTable
-        The enumerated table of the cosets of the trivial subgroup (``table.enumerated``:
-        a hand-made table proves only a lower bound on the index and is refused).
+        The enumerated table of the cosets of the trivial subgroup (``table.enumerated``),
+        or a table built by hand whose upper bound :meth:`CosetTable.prove_upper_bound`
+        proves; any other table proves only a lower bound on the index and is refused.
 
     Attributes
     ----------
@@ -56,9 +57,10 @@ class FiniteSolver(Solver):
             raise SolverError("FiniteSolver needs the table of the trivial subgroup (the regular "
                               f"representation), got the cosets of {len(table.subgroup)} "
                               "subgroup generators")
-        if not table.enumerated:
-            raise SolverError("FiniteSolver needs a table from enumerate_cosets: a table built "
-                              "by hand proves only that the index is at least its size")
+        if not table.enumerated and table.prove_upper_bound() is not True:
+            raise SolverError("FiniteSolver needs a table from enumerate_cosets, or one whose "
+                              "upper bound CosetTable.prove_upper_bound() proves: this table "
+                              "proves only that the index is at least its size")
         super().__init__(table.presentation)   # the table was verified when it was built
         self.table = table
 

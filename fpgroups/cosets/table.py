@@ -225,7 +225,9 @@ class CosetTable:
     table: np.ndarray = field(repr=False)
     certificate: CosetCertificate | None = field(default=None, repr=False)
     standardize: bool = field(default=True, repr=False)
-    provenance: object = field(default=None, repr=False)
+    # set by the enumeration after construction, never by a caller (not an init field:
+    # a constructor argument let a hand-made table claim the enumeration's upper bound)
+    provenance: object = field(default=None, init=False, repr=False)
     _cache: dict = field(default_factory=dict, repr=False, compare=False)
 
     def __post_init__(self) -> None:

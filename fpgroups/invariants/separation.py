@@ -151,6 +151,14 @@ class SeparatingQuotient:
         if len(self.images) != P.n_generators:
             raise VerificationError(f"{len(self.images)} images for {P.n_generators} "
                                     "generators", check="images")
+        # exact integers only: a float modulus or image makes the sums round, and 0.1 * 6
+        # modulo 0.1 * 3 "proves" a^6 != 1 in Z/3 (bool is refused as not a number)
+        numbers = [*self.moduli, *(x for img in self.images for x in img),
+                   *self.u_image, *self.v_image]
+        bad = next((x for x in numbers if isinstance(x, bool) or not isinstance(x, int)), None)
+        if bad is not None or any(m < 0 for m in self.moduli):
+            raise VerificationError("images and moduli must be integers (moduli non-negative), "
+                                    f"got {bad!r}", check="images")
         if self.kind == "abelian":
             evaluate = self._abelian_value
             identity: tuple[int, ...] = (0,) * len(self.moduli)

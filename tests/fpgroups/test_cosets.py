@@ -209,7 +209,7 @@ def test_finite_solver_refuses_what_it_cannot_prove():
     # a hand-made action on 2 points: valid (a^4 fixes both) but not the regular one
     hand = CosetTable(P, (), np.array([[1, 1], [0, 0]]))
     assert not hand.enumerated
-    with pytest.raises(fg.SolverError, match="by hand"):
+    with pytest.raises(fg.SolverError, match="at least its size"):
         FiniteSolver(hand)
     with pytest.raises(fg.SolverError, match="trivial subgroup"):
         FiniteSolver(enumerate_cosets(P, ["a^2"]))
@@ -324,3 +324,20 @@ def test_the_closure_never_proves_more_than_the_truth(m, k):
     P = fg.Presentation.parse(f"<a | a^{m}>")
     assert CosetTable(P, (), table).prove_upper_bound() is (d == m)
     assert CosetTable(P, (f"a^{d}",), table).prove_upper_bound() is True
+
+
+def test_a_hand_made_quotient_table_cannot_pose_as_the_regular_representation():
+    # review: Z/2's table for Z/4 = <a | a^4> once passed as 'enumerated' through a
+    # constructor field, and FiniteSolver then said a^2 = 1 with complete=True
+    from fpgroups.cosets import FiniteSolver
+    from fpgroups.errors import SolverError
+    P = fg.Presentation.parse("<a | a^4>")
+    with pytest.raises(TypeError):
+        CosetTable(P, (), np.array([[1, 1], [0, 0]]), provenance=object())
+    T = CosetTable(P, (), np.array([[1, 1], [0, 0]]))
+    assert not T.enumerated and T.prove_upper_bound() is False
+    with pytest.raises(SolverError, match="at least its size"):
+        FiniteSolver(T)
+    # a hand-made table whose upper bound the closure proves is accepted
+    S = FiniteSolver(CosetTable(P, (), np.array([[1, 3], [2, 0], [3, 1], [0, 2]])))
+    assert S.size() == 4 and S.is_identity("a^2") is False and S.is_identity("a^4")

@@ -336,3 +336,20 @@ def test_cli_equal_bad_input_exit_2_one_line(argv, match, capsys):
     assert main(argv) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and match in err[0]
+
+
+def test_a_certificate_with_float_images_is_refused():
+    # review: floats made the sums round, and 0.1 * 6 modulo 0.1 * 3 'proved' a^6 != 1
+    # in Z/3 (where a^6 = 1)
+    from fpgroups.errors import VerificationError
+    from fpgroups.invariants.separation import SeparatingQuotient
+    P = fg.Presentation.parse("<a | a^3>")
+    x = 0.1
+    m = x + x + x
+    forged = SeparatingQuotient(P, "abelian", "Z/3", (m,), ((x,),), P.word("a^6"),
+                                P.word(""), ((sum([x] * 6)) % m,), (0,))
+    with pytest.raises(VerificationError, match="integers"):
+        forged.verify()
+    honest = SeparatingQuotient(P, "abelian", "Z/3", (3,), ((1,),), P.word("a"), P.word(""),
+                                (1,), (0,))
+    assert honest.verify()
