@@ -46,7 +46,15 @@ _TOTALS: dict[str, float] = {"ours": 0.0, "libsemigroups": 0.0}
 
 
 def _libsemigroups_order(P, seconds=120.0):
-    ls = pytest.importorskip("libsemigroups_pybind11", reason="needs the bench extra")
+    """libsemigroups' order and time, or (None, None) without the bench extra.
+
+    Without it the benchmark still checks and times our order and sympy's (a skip of the
+    whole test would hide a regression of our own figures).
+    """
+    try:
+        import libsemigroups_pybind11 as ls
+    except ImportError:
+        return None, None
     from libsemigroups_pybind11 import presentation as lp
     ls.ReportGuard(False)
     n = P.n_generators
@@ -103,19 +111,25 @@ def test_bench_order(benchmark, name, P, size):
             t_ours = min(t_ours, time.perf_counter() - start)
     assert ours == size, name
     theirs, t_ls = _libsemigroups_order(P)
-    assert theirs == size, name
+    if t_ls is not None:
+        assert theirs == size, name
     # enabled (by hand): give sympy ten times ours; run once as a test (CI): at most 5 s
     limit = 10 * t_ours + 1.0
     if getattr(benchmark, "disabled", True):
         limit = min(limit, 5.0)
     s_size, t_sympy = _sympy_order(P, limit)
     assert s_size in (None, size), name
+    shown = f"{t_sympy:.3f}" if s_size is not None else f">{t_sympy:.1f}"
+    sympy = (f"sympy {shown} s (ours x{t_sympy / t_ours:.1f} faster"
+             f"{' at least' if s_size is None else ''})")
+    if t_ls is None:
+        print(f"\n{name:>18}  order {size:>6}  ours {t_ours:8.3f} s  libsemigroups n/a "
+              f"(the bench extra)  {sympy}")
+        return
     _TOTALS["ours"] += t_ours
     _TOTALS["libsemigroups"] += t_ls
-    shown = f"{t_sympy:.3f}" if s_size is not None else f">{t_sympy:.1f}"
     print(f"\n{name:>18}  order {size:>6}  ours {t_ours:8.3f} s  libsemigroups {t_ls:8.3f} s "
-          f"(x{t_ours / max(t_ls, 1e-6):7.1f})  sympy {shown} s "
-          f"(ours x{t_sympy / t_ours:.1f} faster{' at least' if s_size is None else ''})")
+          f"(x{t_ours / max(t_ls, 1e-6):7.1f})  {sympy}")
     print(f"{'total':>18}  ours {_TOTALS['ours']:.3f} s  libsemigroups "
           f"{_TOTALS['libsemigroups']:.3f} s  ratio "
           f"{_TOTALS['ours'] / max(_TOTALS['libsemigroups'], 1e-6):.1f}")
