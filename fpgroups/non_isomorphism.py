@@ -44,9 +44,11 @@ from .errors import BudgetExceededError, InvalidArgumentError, InvalidPresentati
     VerificationError
 from .cosets import order
 from .homomorphism import Check, VerificationRecord
-from .invariants.abelian import abelian_invariants, relation_matrix, smith_normal_form
+from .invariants.abelian import (_prime_powers, abelian_invariants, relation_matrix,
+                                 smith_normal_form)
 from .invariants.alexander import alexander_polynomial
 from .invariants.quotients import count_homomorphisms, permutation_group
+from .permgroups.standard import StandardGroup, dihedral_group, quaternion_group
 from .presentation import Presentation
 from .subgroups.low_index import low_index_subgroups
 from .subgroups.reidemeister_schreier import schreier_presentation
@@ -281,22 +283,8 @@ def _abelian_recount(P: Presentation, max_seconds: float | None) -> _Recomputed:
 
 def _primary(factors, n: int) -> tuple:
     """Invariant factors ``d1 | d2 | ...`` of an ``n``-column matrix as abelian invariants."""
-    from math import isqrt
-
     nonzero = [abs(int(d)) for d in factors if d]
-    torsion = []
-    for d in nonzero:
-        p = 2
-        while d > 1 and p <= isqrt(d):
-            if d % p == 0:
-                q = 1
-                while d % p == 0:
-                    d //= p
-                    q *= p
-                torsion.append(q)
-            p += 1
-        if d > 1:
-            torsion.append(d)
+    torsion = [q for d in nonzero for q in _prime_powers(d)]
     return tuple(sorted(torsion)) + (0,) * (n - len(nonzero))
 
 
@@ -329,32 +317,16 @@ def _free_rank_one(P: Presentation, cache: dict) -> bool:
     return ab.count(0) == 1
 
 
-def _dihedral(m: int) -> list[tuple[int, ...]]:
-    return [tuple((i + 1) % m for i in range(m)), tuple((-i) % m for i in range(m))]
-
-
-def _quaternion() -> list[tuple[int, ...]]:
-    # the regular representation of Q8 = {+-1, +-i, +-j, +-k}; element (s, u) has index 4 s + u
-    table = {(0, 0): (0, 0), (0, 1): (0, 1), (0, 2): (0, 2), (0, 3): (0, 3),
-             (1, 0): (0, 1), (1, 1): (1, 0), (1, 2): (0, 3), (1, 3): (1, 2),
-             (2, 0): (0, 2), (2, 1): (1, 3), (2, 2): (1, 0), (2, 3): (0, 1),
-             (3, 0): (0, 3), (3, 1): (0, 2), (3, 2): (1, 1), (3, 3): (1, 0)}
-
-    def left(u: int) -> tuple[int, ...]:
-        images = []
-        for k in range(8):
-            s, v = divmod(k, 4)
-            t, w = table[u, v]
-            images.append(4 * ((s + t) % 2) + w)
-        return tuple(images)
-    return [left(1), left(2)]
+def _generators(G: StandardGroup) -> list[tuple[int, ...]]:
+    return [tuple(g) for g in G.group.generators]
 
 
 #: The small finite groups whose homomorphism counts are invariants tried, cheapest first:
 #: name -> what :func:`~fpgroups.invariants.count_homomorphisms` accepts.
 SMALL_GROUPS: dict[str, Any] = {
-    "S3": "S3", "D8": _dihedral(4), "Q8": _quaternion(), "A4": "A4", "D10": _dihedral(5),
-    "D12": _dihedral(6), "S4": "S4", "A5": "A5",
+    "S3": "S3", "D8": _generators(dihedral_group(8)), "Q8": _generators(quaternion_group(8)),
+    "A4": "A4", "D10": _generators(dihedral_group(10)), "D12": _generators(dihedral_group(12)),
+    "S4": "S4", "A5": "A5",
 }
 
 
@@ -413,25 +385,10 @@ def _brute_force_homs(P: Presentation, elems: list, deadline, max_seconds) -> tu
             homs += 1
             key = frozenset(images)
             if key not in orders:
-                orders[key] = _generated(key, identity)
+                orders[key] = len(permutation_group(list(key)))
             if orders[key] == len(elems):
                 epis += 1
     return homs, epis
-
-
-def _generated(gens, identity) -> int:
-    seen = {identity}
-    frontier = [identity]
-    while frontier:
-        nxt = []
-        for p in frontier:
-            for g in gens:
-                q = tuple(g[i] for i in p)
-                if q not in seen:
-                    seen.add(q)
-                    nxt.append(q)
-        frontier = nxt
-    return len(seen)
 
 
 #: Largest index of the subgroups whose abelian invariants are compared.
