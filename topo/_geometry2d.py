@@ -100,18 +100,7 @@ def segments_cross_boundary(starts: np.ndarray, ends: np.ndarray,
     for lo in range(0, len(a), CHUNK):
         ax, ay = a[lo:lo + CHUNK, 0:1], a[lo:lo + CHUNK, 1:2]
         bx, by = b[lo:lo + CHUNK, 0:1], b[lo:lo + CHUNK, 1:2]
-        o1 = np.sign(_orient(ax, ay, bx, by, px, py))
-        o2 = np.sign(_orient(ax, ay, bx, by, qx, qy))
-        o3 = np.sign(_orient(px, py, qx, qy, ax, ay))
-        o4 = np.sign(_orient(px, py, qx, qy, bx, by))
-        hit = (o1 * o2 <= 0) & (o3 * o4 <= 0)
-        collinear = (o1 == 0) & (o2 == 0) & (o3 == 0) & (o4 == 0)
-        overlap = (np.maximum(np.minimum(ax, bx), np.minimum(px, qx))
-                   <= np.minimum(np.maximum(ax, bx), np.maximum(px, qx))) \
-            & (np.maximum(np.minimum(ay, by), np.minimum(py, qy))
-               <= np.minimum(np.maximum(ay, by), np.maximum(py, qy)))
-        hit &= ~collinear | overlap
-        out[lo:lo + CHUNK] = hit.any(axis=1)
+        out[lo:lo + CHUNK] = _meet(ax, ay, bx, by, px, py, qx, qy).any(axis=1)
     return out
 
 
@@ -188,6 +177,15 @@ def closed_segments_meet(a0: np.ndarray, a1: np.ndarray, b0: np.ndarray, b1: np.
     """
     ax, ay, bx, by = a0[:, 0], a0[:, 1], a1[:, 0], a1[:, 1]
     px, py, qx, qy = b0[:, 0], b0[:, 1], b1[:, 0], b1[:, 1]
+    return _meet(ax, ay, bx, by, px, py, qx, qy)
+
+
+def _meet(ax, ay, bx, by, px, py, qx, qy) -> np.ndarray:
+    """Return where closed segments ``ab`` and ``pq`` meet (coordinates broadcast).
+
+    Each endpoint on the other segment's line or across it, both ways; collinear segments
+    meet only where their bounding boxes overlap.
+    """
     o1 = np.sign(_orient(ax, ay, bx, by, px, py))
     o2 = np.sign(_orient(ax, ay, bx, by, qx, qy))
     o3 = np.sign(_orient(px, py, qx, qy, ax, ay))
