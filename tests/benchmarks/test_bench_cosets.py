@@ -28,6 +28,7 @@ import pytest
 import fpgroups as fg
 
 from _support.data import DATA
+from _support.libsemigroups import monoid_presentation
 
 
 def _finite_groups():
@@ -55,14 +56,8 @@ def _libsemigroups_order(P, seconds=120.0):
         import libsemigroups_pybind11 as ls
     except ImportError:
         return None, None
-    from libsemigroups_pybind11 import presentation as lp
     ls.ReportGuard(False)
-    n = P.n_generators
-    p = ls.Presentation(list(range(2 * n)))
-    p.contains_empty_word(True)
-    lp.add_inverse_rules(p, [k ^ 1 for k in range(2 * n)])
-    for r in P.relators:
-        lp.add_rule(p, [2 * x - 2 if x > 0 else -2 * x - 1 for x in r], [])
+    p = monoid_presentation(ls, P)
     start = time.perf_counter()
     tc = ls.ToddCoxeter(ls.congruence_kind.twosided, p)
     tc.run_for(timedelta(seconds=seconds))

@@ -27,6 +27,7 @@ from fpgroups.rewriting.orderings import ShortLex
 from fpgroups.rewriting.system import knuth_bendix
 
 from _support.data import DATA
+from _support.libsemigroups import monoid_presentation
 
 
 def _known_complete():
@@ -42,14 +43,8 @@ IDS = [g["id"] for g in GROUPS]
 def _libsemigroups_shortlex(P, seconds):
     """libsemigroups' Knuth-Bendix (shortlex, letters a A b B ... as 0 1 2 3 ...)."""
     ls = pytest.importorskip("libsemigroups_pybind11", reason="needs the bench extra")
-    from libsemigroups_pybind11 import presentation as lp
     ls.ReportGuard(False)
-    n = P.n_generators
-    p = ls.Presentation(list(range(2 * n)))
-    p.contains_empty_word(True)
-    lp.add_inverse_rules(p, [k ^ 1 for k in range(2 * n)])
-    for r in P.relators:
-        lp.add_rule(p, [2 * x - 2 if x > 0 else -2 * x - 1 for x in r], [])
+    p = monoid_presentation(ls, P)
     start = time.perf_counter()
     kb = ls.KnuthBendix(ls.congruence_kind.twosided, p)
     kb.run_for(timedelta(seconds=seconds))
